@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.16)
+project(ct VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Control Toolbox: modelling, control, estimation, trajectory optimisation and NMPC")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build ct libraries as shared libraries" ON)
+option(CT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CT_BUILD_EXAMPLES "Build the examples" ON)
+option(CT_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(CT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(ctWarnings)
+include(ctDependencies)
+
+set(CT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/ct")
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+add_subdirectory(ct_core)
+
+# ct::ct is the umbrella target: it links every module built so far.
+add_library(ct_all INTERFACE)
+set_target_properties(ct_all PROPERTIES EXPORT_NAME ct)
+target_link_libraries(ct_all INTERFACE ct_core)
+add_library(ct::ct ALIAS ct_all)
+install(TARGETS ct_all EXPORT ctTargets)
+
+include(ctPackaging)
+
+if(CT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(CT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

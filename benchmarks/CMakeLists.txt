@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+
+# ct_add_benchmark(<name> <source> [LIBS ...]): one Google Benchmark executable per hot path.
+# Run: build/release/benchmarks/<name> --benchmark_repetitions=10 --benchmark_format=json
+function(ct_add_benchmark name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark ${ARG_LIBS})
+  ct_set_warnings(${name})
+endfunction()
+
+ct_add_benchmark(bench_integrators core/IntegratorBenchmark.cpp LIBS ct::core)

@@ -1,0 +1,328 @@
+#pragma once
+
+#include <cmath>
+#include <sstream>
+
+#include "../common/Checks.h"
+#include "steppers/StepperFactory.h"
+
+namespace ct {
+namespace core {
+
+//! Where a call records its trajectory (both pointers null when it records nothing).
+template <int N, typename S>
+struct Integrator<N, S>::Recorder {
+    StateArrayT* xs;
+    TimeArrayT* ts;
+    void record(const StateVectorT& x, const S& t) {
+        xs->push_back(x);
+        ts->push_back(t);
+    }
+};
+
+template <int N, typename S>
+Integrator<N, S>::Integrator(SystemPtr system, IntegrationType type,
+                             const EventHandlerPtrVector& eventHandlers)
+    : system_(std::move(system)), type_(type), eventHandlers_(eventHandlers) {
+    if (!system_)
+        throw ct::Error("Integrator: the system is null");
+    for (const auto& h : eventHandlers_)
+        if (!h)
+            throw ct::Error("Integrator: an event handler is null");
+    stepper_ = makeStepper<N, S>(type_, *system_, absTol_, relTol_);
+}
+
+template <int N, typename S>
+Integrator<N, S>::Integrator(const Integrator& other)
+    : system_(other.system_),
+      type_(other.type_),
+      stepper_(other.stepper_->clone()),
+      eventHandlers_(other.eventHandlers_),
+      absTol_(other.absTol_),
+      relTol_(other.relTol_),
+      maxNumSteps_(other.maxNumSteps_) {}
+
+template <int N, typename S>
+Integrator<N, S>& Integrator<N, S>::operator=(const Integrator& other) {
+    if (this != &other) {
+        Integrator copy(other);
+        std::swap(system_, copy.system_);
+        std::swap(stepper_, copy.stepper_);
+        type_ = copy.type_;
+        eventHandlers_ = copy.eventHandlers_;
+        absTol_ = copy.absTol_;
+        relTol_ = copy.relTol_;
+        maxNumSteps_ = copy.maxNumSteps_;
+    }
+    return *this;
+}
+
+template <int N, typename S>
+Integrator<N, S>::~Integrator() = default;
+
+template <int N, typename S>
+void Integrator<N, S>::changeIntegrationType(IntegrationType type) {
+    stepper_ = makeStepper<N, S>(type, *system_, absTol_, relTol_);
+    type_ = type;
+}
+
+template <int N, typename S>
+void Integrator<N, S>::setSystem(SystemPtr system) {
+    if (!system)
+        throw ct::Error("Integrator::setSystem: the system is null");
+    auto stepper = makeStepper<N, S>(type_, *system, absTol_, relTol_);
+    system_ = std::move(system);
+    stepper_ = std::move(stepper);
+}
+
+template <int N, typename S>
+void Integrator<N, S>::setTolerances(const S& absTol, const S& relTol) {
+    checkPositiveFinite(absTol, "Integrator::setTolerances", "absolute tolerance");
+    checkPositiveFinite(relTol, "Integrator::setTolerances", "relative tolerance");
+    absTol_ = absTol;
+    relTol_ = relTol;
+    stepper_->setTolerances(absTol, relTol);
+}
+
+template <int N, typename S>
+void Integrator<N, S>::setMaxNumSteps(std::size_t maxNumSteps) {
+    if (maxNumSteps == 0)
+        throw ct::Error("Integrator::setMaxNumSteps: must be > 0");
+    maxNumSteps_ = maxNumSteps;
+}
+
+template <int N, typename S>
+void Integrator<N, S>::addEventHandler(const EventHandlerPtr& handler) {
+    if (!handler)
+        throw ct::Error("Integrator::addEventHandler: the handler is null");
+    eventHandlers_.push_back(handler);
+}
+
+template <int N, typename S>
+void Integrator<N, S>::begin(const StateVectorT& x, const S& t0, const char* where) {
+    checkSize(x, system_->stateDim(), where, "state");
+    checkFinite(x, where, "initial state");
+    if (!ScalarTraits<S>::isFinite(t0))
+        throw ct::Error(std::string(where) + ": t0 is not finite");
+    stepper_->initialize(x);
+    lastFinite_ = x;
+    stepCount_ = 0;
+    stoppedByEvent_ = false;
+    for (auto& h : eventHandlers_)
+        h->reset();
+}
+
+template <int N, typename S>
+bool Integrator<N, S>::finishStep(StateVectorT& x, const S& t, const char* where) {
+    ++stepCount_;
+    if (!allFinite(x))
+        throwNonFinite(x, t, where);
+    lastFinite_ = x;
+    if (stepCount_ > maxNumSteps_)
+        throwTooManySteps(t, where);
+    if (!eventHandlers_.empty())
+        checkEvents(x, t);
+    return stoppedByEvent_;
+}
+
+template <int N, typename S>
+void Integrator<N, S>::checkEvents(const StateVectorT& x, const S& t) {
+    for (auto& h : eventHandlers_) {
+        if (h->checkEvent(x, t)) {
+            h->handleEvent(x, t);
+            stoppedByEvent_ = true;
+        }
+    }
+}
+
+template <int N, typename S>
+void Integrator<N, S>::throwNonFinite(StateVectorT& x, const S& t, const char* where) {
+    std::ostringstream os;
+    os << where << " (" << toString(type_) << "): the state became non-finite at step "
+       << stepCount_ << " (t = " << ScalarTraits<S>::toDouble(t)
+       << "); the state is left at the last finite value";
+    x = lastFinite_;
+    throw ct::Error(os.str());
+}
+
+template <int N, typename S>
+void Integrator<N, S>::throwTooManySteps(const S& t, const char* where) const {
+    std::ostringstream os;
+    os << where << " (" << toString(type_) << "): more than " << maxNumSteps_
+       << " steps at t = " << ScalarTraits<S>::toDouble(t)
+       << " (raise it with setMaxNumSteps, or loosen the tolerances)";
+    throw ct::Error(os.str());
+}
+
+// Advances (x, t) to tEnd: adaptive schemes by accepted trial steps, fixed schemes by steps of dt
+// with the last one shortened. dt carries the step proposal across calls. Returns true on event.
+template <int N, typename S>
+bool Integrator<N, S>::advance(StateVectorT& x, S& t, const S& tEnd, S& dt, Recorder* rec,
+                               const char* where) {
+    using std::abs;
+    using std::max;
+    const S snap = S(1e-13) * max(S(1), abs(tEnd));
+    while (tEnd - t > snap) {
+        S h = dt;
+        const bool lastStep = !(t + h < tEnd - snap);
+        if (lastStep)
+            h = tEnd - t;
+        if (stepper_->isAdaptive()) {
+            int rejected = 0;
+            S tTry = t;
+            while (!stepper_->tryStep(*system_, x, tTry, h)) {
+                if (++rejected > 500 || !(h > S(1e-14) * max(S(1), abs(t)))) {
+                    std::ostringstream os;
+                    os << where << " (" << toString(type_)
+                       << "): step size underflow at t = " << ScalarTraits<S>::toDouble(t)
+                       << " (the system may be stiff or non-smooth there)";
+                    throw ct::Error(os.str());
+                }
+            }
+            // h is now the proposal for the next step; a last step shortened to land on tEnd
+            // must not shrink the proposal for the next interval.
+            if (!lastStep || h > dt)
+                dt = h;
+            t = (tEnd - tTry > snap) ? tTry : tEnd;
+        } else {
+            stepper_->doStep(*system_, x, t, h);
+            t = lastStep ? tEnd : t + h;
+        }
+        const bool stop = finishStep(x, t, where);
+        if (rec)
+            rec->record(x, t);
+        if (stop)
+            return true;
+    }
+    t = tEnd;
+    return false;
+}
+
+template <int N, typename S>
+void Integrator<N, S>::nSteps(StateVectorT& x, const S& t0, std::size_t n, const S& dt,
+                              Recorder* rec, const char* where) {
+    checkPositiveFinite(dt, where, "dt");
+    begin(x, t0, where);
+    if (rec) {
+        rec->xs->clear();
+        rec->ts->clear();
+        rec->xs->reserve(n + 1);
+        rec->ts->reserve(n + 1);
+        rec->record(x, t0);
+    }
+    if (stepper_->isAdaptive()) {
+        S dtAdaptive = dt;
+        for (std::size_t k = 0; k < n; ++k) {
+            // Grid times from t0 + k dt, not by accumulation, so long runs do not drift.
+            S t = t0 + S(double(k)) * dt;
+            const S tNext = t0 + S(double(k + 1)) * dt;
+            // advance() runs the per-step checks itself and stops t at an event.
+            const bool stop = advance(x, t, tNext, dtAdaptive, nullptr, where);
+            if (rec)
+                rec->record(x, t);
+            if (stop)
+                return;
+        }
+        return;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        const S t = t0 + S(double(k)) * dt;
+        stepper_->doStep(*system_, x, t, dt);
+        const S tNext = t0 + S(double(k + 1)) * dt;
+        const bool stop = finishStep(x, tNext, where);
+        if (rec)
+            rec->record(x, tNext);
+        if (stop)
+            return;
+    }
+}
+
+template <int N, typename S>
+std::size_t Integrator<N, S>::numConstSteps(const S& t0, const S& tf, const S& dt,
+                                            const char* where) const {
+    checkPositiveFinite(dt, where, "dt");
+    if (!ScalarTraits<S>::isFinite(tf) || tf < t0) {
+        std::ostringstream os;
+        os << where << ": final time " << ScalarTraits<S>::toDouble(tf)
+           << " must be finite and >= start time " << ScalarTraits<S>::toDouble(t0);
+        throw ct::Error(os.str());
+    }
+    const double ratio = ScalarTraits<S>::toDouble((tf - t0) / dt);
+    return static_cast<std::size_t>(std::floor(ratio + 1e-8));
+}
+
+template <int N, typename S>
+void Integrator<N, S>::integrate_n_steps(StateVectorT& x, const S& t0, std::size_t numSteps,
+                                         const S& dt) {
+    nSteps(x, t0, numSteps, dt, nullptr, "Integrator::integrate_n_steps");
+}
+
+template <int N, typename S>
+void Integrator<N, S>::integrate_n_steps(StateVectorT& x, const S& t0, std::size_t numSteps,
+                                         const S& dt, StateArrayT& xs, TimeArrayT& ts) {
+    Recorder rec{&xs, &ts};
+    nSteps(x, t0, numSteps, dt, &rec, "Integrator::integrate_n_steps");
+}
+
+template <int N, typename S>
+void Integrator<N, S>::integrate_const(StateVectorT& x, const S& t0, const S& tf, const S& dt) {
+    const char* where = "Integrator::integrate_const";
+    nSteps(x, t0, numConstSteps(t0, tf, dt, where), dt, nullptr, where);
+}
+
+template <int N, typename S>
+void Integrator<N, S>::integrate_const(StateVectorT& x, const S& t0, const S& tf, const S& dt,
+                                       StateArrayT& xs, TimeArrayT& ts) {
+    const char* where = "Integrator::integrate_const";
+    Recorder rec{&xs, &ts};
+    nSteps(x, t0, numConstSteps(t0, tf, dt, where), dt, &rec, where);
+}
+
+template <int N, typename S>
+void Integrator<N, S>::integrate_adaptive(StateVectorT& x, const S& t0, const S& tf, S dtInitial) {
+    const char* where = "Integrator::integrate_adaptive";
+    numConstSteps(t0, tf, dtInitial, where);  // validates dt and the interval
+    begin(x, t0, where);
+    S t = t0;
+    advance(x, t, tf, dtInitial, nullptr, where);
+}
+
+template <int N, typename S>
+void Integrator<N, S>::integrate_adaptive(StateVectorT& x, const S& t0, const S& tf,
+                                          StateArrayT& xs, TimeArrayT& ts, const S dtInitial) {
+    const char* where = "Integrator::integrate_adaptive";
+    numConstSteps(t0, tf, dtInitial, where);
+    begin(x, t0, where);
+    Recorder rec{&xs, &ts};
+    xs.clear();
+    ts.clear();
+    rec.record(x, t0);
+    S t = t0;
+    S dt = dtInitial;
+    advance(x, t, tf, dt, &rec, where);
+}
+
+template <int N, typename S>
+void Integrator<N, S>::integrate_times(StateVectorT& x, const TimeArrayT& times, StateArrayT& xs,
+                                       const S& dtInitial) {
+    const char* where = "Integrator::integrate_times";
+    checkPositiveFinite(dtInitial, where, "dtInitial");
+    if (times.empty())
+        throw ct::Error(std::string(where) + ": the time array is empty");
+    times.verifyIncreasing(where);
+    begin(x, times.front(), where);
+    xs.clear();
+    xs.reserve(times.size());
+    xs.push_back(x);
+    S dt = dtInitial;
+    for (std::size_t k = 1; k < times.size(); ++k) {
+        S t = times[k - 1];
+        const bool stop = advance(x, t, times[k], dt, nullptr, where);
+        if (stop)
+            return;
+        xs.push_back(x);
+    }
+}
+
+}  // namespace core
+}  // namespace ct

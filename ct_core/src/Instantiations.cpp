@@ -1,0 +1,19 @@
+// Explicit instantiations of ct_core's heavy templates for double and Eigen::Dynamic, so that user
+// code with run-time sizes links against them instead of compiling them again.
+#define CT_CORE_INSTANTIATING
+#include "ct/core/control/PIDController.h"
+#include "ct/core/control/StateFeedbackController.h"
+#include "ct/core/integration/Integrator.h"
+#include "ct/core/systems/discrete/SystemDiscretizer.h"
+
+namespace ct {
+namespace core {
+
+template class Integrator<Eigen::Dynamic, double>;
+template class SystemDiscretizer<Eigen::Dynamic, Eigen::Dynamic, double>;
+template class StateFeedbackController<Eigen::Dynamic, Eigen::Dynamic, double>;
+template class DiscreteTrajectoryBase<Eigen::VectorXd, double>;
+template class PIDController<double>;
+
+}  // namespace core
+}  // namespace ct

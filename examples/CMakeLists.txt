@@ -1,0 +1,28 @@
+# ct_add_example(<name>): examples/<name>/main.cpp, run by the test suite as a smoke test that
+# writes its CSV output into the build tree and checks its own results (non-zero exit on failure).
+function(ct_add_example name)
+  add_executable(example_${name} ${name}/main.cpp)
+  target_link_libraries(example_${name} PRIVATE ct::core)
+  ct_set_warnings(example_${name})
+  set_target_properties(example_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  if(CT_BUILD_TESTS)
+    add_test(NAME example_${name} COMMAND example_${name} ${CMAKE_CURRENT_BINARY_DIR}/${name}/out)
+    set_tests_properties(example_${name} PROPERTIES LABELS "example;smoke" TIMEOUT 120
+                         FIXTURES_SETUP example_${name}_output)
+  endif()
+endfunction()
+
+ct_add_example(damped_oscillator)
+ct_add_example(pid_loop)
+ct_add_example(symplectic_pendulum)
+ct_add_example(control_simulator)
+
+if(CT_BUILD_TESTS)
+  # The plotting helper turns the oscillator's CSV into a PNG.
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/damped_oscillator/out)
+  add_test(NAME example_damped_oscillator_plot
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/plot ${out}/damped_oscillator.csv ${out}/damped_oscillator.png
+            --title "smoke test")
+  set_tests_properties(example_damped_oscillator_plot PROPERTIES LABELS "example;smoke"
+                       FIXTURES_REQUIRED example_damped_oscillator_output)
+endif()
