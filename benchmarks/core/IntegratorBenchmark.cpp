@@ -28,7 +28,7 @@ inline void chainDynamics(const In& x, Out& dx) {
 
 template <int N>
 class Chain : public System<N> {
-  public:
+public:
     Chain() : System<N>(kN, GENERAL) {}
     Chain* clone() const override { return new Chain(*this); }
     void computeDynamics(const StateVector<N>& x, const double&, StateVector<N>& dx) override {

@@ -9,11 +9,11 @@ using namespace ct::core;
 
 // Every control step: a StateFeedbackController u = u_ff + K (x - x_ref) that holds x_ref = [1, 0].
 class TrackingSimulator : public ControlSimulator<2, 1> {
-  public:
+public:
     using ControlSimulator<2, 1>::ControlSimulator;
     ~TrackingSimulator() override { stop(); }
 
-  protected:
+protected:
     void finishControllerIteration(const StateVector<2>& x, double t) override {
         (void)x;
         (void)t;

@@ -9,7 +9,7 @@ using namespace ct::core;
 
 // p' = v, v' = -(g/l) sin(p) + u
 class Pendulum : public SymplecticSystem<1, 1, 1> {
-  public:
+public:
     explicit Pendulum(double gOverL) : gOverL_(gOverL) {}
     Pendulum* clone() const override { return new Pendulum(*this); }
     void computePdot(const StateVector<2>&, const StateVector<1>& v, const ControlVector<1>&,
@@ -24,7 +24,7 @@ class Pendulum : public SymplecticSystem<1, 1, 1> {
         return 0.5 * x(1) * x(1) - gOverL_ * std::cos(x(0));
     }
 
-  private:
+private:
     double gOverL_;
 };
 

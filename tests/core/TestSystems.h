@@ -35,7 +35,7 @@ inline StateVector<2> dampedOscillatorSolution(double w, double zeta, double g, 
  */
 template <int N>
 class NonlinearTestSystem : public System<N> {
-  public:
+public:
     NonlinearTestSystem() : System<N>(3, GENERAL) {}
     NonlinearTestSystem* clone() const override { return new NonlinearTestSystem(*this); }
     void computeDynamics(const StateVector<N>& x, const double& t, StateVector<N>& dx) override {
@@ -51,7 +51,7 @@ class NonlinearTestSystem : public System<N> {
  */
 template <int P = 1, int V = 1, int M = 1>
 class Pendulum : public SymplecticSystem<P, V, M> {
-  public:
+public:
     using Base = SymplecticSystem<P, V, M>;
     explicit Pendulum(double gOverL = 9.81) : Base(1, 1, 1), gOverL_(gOverL) {}
     Pendulum* clone() const override { return new Pendulum(*this); }
@@ -70,7 +70,7 @@ class Pendulum : public SymplecticSystem<P, V, M> {
         return 0.5 * x(1) * x(1) - gOverL_ * std::cos(x(0));
     }
 
-  private:
+private:
     double gOverL_;
 };
 

@@ -23,18 +23,18 @@ struct FirstOrder : ControlledSystem<1, 1> {
 // Sampled proportional control u = k (r - x): closed-loop equilibrium x = k r / (1 + k). With k = 1
 // the sampled loop is stable for any sampling period, so scheduling jitter cannot break it.
 class PSimulator : public ControlSimulator<1, 1> {
-  public:
+public:
     using ControlSimulator<1, 1>::ControlSimulator;
     ~PSimulator() override { stop(); }
 
-  protected:
+protected:
     void finishControllerIteration(const StateVector<1>& x, double) override {
         ControlVector<1> u;
         u << gain * (reference - x(0));
         setController(std::make_shared<ConstantController<1, 1>>(u));
     }
 
-  public:
+public:
     double gain = 1.0, reference = 1.0;
 };
 }  // namespace

@@ -13,7 +13,7 @@ namespace ct {
  * Usage: `throw ct::Error("Integrator::integrate_const: dt must be > 0, got -0.1");`
  */
 class Error : public std::runtime_error {
-  public:
+public:
     explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 

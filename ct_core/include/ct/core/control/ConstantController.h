@@ -15,7 +15,7 @@ namespace core {
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class ConstantController : public Controller<STATE_DIM, CONTROL_DIM, SCALAR>,
                            public DiscreteController<STATE_DIM, CONTROL_DIM, SCALAR> {
-  public:
+public:
     using StateVectorT = StateVector<STATE_DIM, SCALAR>;
     using ControlVectorT = ControlVector<CONTROL_DIM, SCALAR>;
 
@@ -35,7 +35,7 @@ class ConstantController : public Controller<STATE_DIM, CONTROL_DIM, SCALAR>,
     }
     const ControlVectorT& getControl() const { return u_; }
 
-  private:
+private:
     ControlVectorT u_;
 };
 

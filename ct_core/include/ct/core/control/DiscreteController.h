@@ -14,7 +14,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class DiscreteController {
-  public:
+public:
     using StateVectorT = StateVector<STATE_DIM, SCALAR>;
     using ControlVectorT = ControlVector<CONTROL_DIM, SCALAR>;
 

@@ -17,7 +17,7 @@ namespace core {
  */
 template <typename SCALAR = double>
 class PIDController {
-  public:
+public:
     struct parameters_t {
         SCALAR k_p = SCALAR(0);
         SCALAR k_i = SCALAR(0);
@@ -52,7 +52,7 @@ class PIDController {
     const SCALAR& integralTerm() const { return integral_; }
     bool lastOutputSaturated() const { return saturated_; }
 
-  private:
+private:
     SCALAR step(const SCALAR& error, const SCALAR& errorRate);
     static void verify(const parameters_t& p);
 

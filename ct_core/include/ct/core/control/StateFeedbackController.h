@@ -22,7 +22,7 @@ namespace core {
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class StateFeedbackController : public Controller<STATE_DIM, CONTROL_DIM, SCALAR>,
                                 public DiscreteController<STATE_DIM, CONTROL_DIM, SCALAR> {
-  public:
+public:
     using StateVectorT = StateVector<STATE_DIM, SCALAR>;
     using ControlVectorT = ControlVector<CONTROL_DIM, SCALAR>;
     using FeedbackMatrixT = FeedbackMatrix<STATE_DIM, CONTROL_DIM, SCALAR>;
@@ -62,7 +62,7 @@ class StateFeedbackController : public Controller<STATE_DIM, CONTROL_DIM, SCALAR
     int stateDim() const { return stateDim_; }
     int controlDim() const { return controlDim_; }
 
-  private:
+private:
     void requireData(const char* where) const;
 
     StateTrajectory<STATE_DIM, SCALAR> xRef_;

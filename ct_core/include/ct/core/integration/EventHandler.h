@@ -14,7 +14,7 @@ namespace core {
  */
 template <int STATE_DIM, typename SCALAR = double>
 class EventHandler {
-  public:
+public:
     using StateVectorT = StateVector<STATE_DIM, SCALAR>;
 
     virtual ~EventHandler() = default;

@@ -9,17 +9,6 @@
 namespace ct {
 namespace core {
 
-//! Where a call records its trajectory (both pointers null when it records nothing).
-template <int N, typename S>
-struct Integrator<N, S>::Recorder {
-    StateArrayT* xs;
-    TimeArrayT* ts;
-    void record(const StateVectorT& x, const S& t) {
-        xs->push_back(x);
-        ts->push_back(t);
-    }
-};
-
 template <int N, typename S>
 Integrator<N, S>::Integrator(SystemPtr system, IntegrationType type,
                              const EventHandlerPtrVector& eventHandlers)
@@ -99,75 +88,30 @@ void Integrator<N, S>::addEventHandler(const EventHandlerPtr& handler) {
 }
 
 template <int N, typename S>
-void Integrator<N, S>::begin(const StateVectorT& x, const S& t0, const char* where) {
+void Integrator<N, S>::begin(const StateVectorT& x, const S& t0, const char* where, StateArrayT* xs,
+                             TimeArrayT* ts) {
     checkSize(x, system_->stateDim(), where, "state");
     checkFinite(x, where, "initial state");
     if (!ScalarTraits<S>::isFinite(t0))
         throw ct::Error(std::string(where) + ": t0 is not finite");
     stepper_->initialize(x);
-    lastFinite_ = x;
-    stepCount_ = 0;
-    stoppedByEvent_ = false;
-    for (auto& h : eventHandlers_)
-        h->reset();
-}
-
-template <int N, typename S>
-bool Integrator<N, S>::finishStep(StateVectorT& x, const S& t, const char* where) {
-    ++stepCount_;
-    if (!allFinite(x))
-        throwNonFinite(x, t, where);
-    lastFinite_ = x;
-    if (stepCount_ > maxNumSteps_)
-        throwTooManySteps(t, where);
-    if (!eventHandlers_.empty())
-        checkEvents(x, t);
-    return stoppedByEvent_;
-}
-
-template <int N, typename S>
-void Integrator<N, S>::checkEvents(const StateVectorT& x, const S& t) {
-    for (auto& h : eventHandlers_) {
-        if (h->checkEvent(x, t)) {
-            h->handleEvent(x, t);
-            stoppedByEvent_ = true;
-        }
-    }
-}
-
-template <int N, typename S>
-void Integrator<N, S>::throwNonFinite(StateVectorT& x, const S& t, const char* where) {
-    std::ostringstream os;
-    os << where << " (" << toString(type_) << "): the state became non-finite at step "
-       << stepCount_ << " (t = " << ScalarTraits<S>::toDouble(t)
-       << "); the state is left at the last finite value";
-    x = lastFinite_;
-    throw ct::Error(os.str());
-}
-
-template <int N, typename S>
-void Integrator<N, S>::throwTooManySteps(const S& t, const char* where) const {
-    std::ostringstream os;
-    os << where << " (" << toString(type_) << "): more than " << maxNumSteps_
-       << " steps at t = " << ScalarTraits<S>::toDouble(t)
-       << " (raise it with setMaxNumSteps, or loosen the tolerances)";
-    throw ct::Error(os.str());
+    monitor_.begin(x, type_, where, maxNumSteps_, &eventHandlers_, xs, ts);
 }
 
 // Advances (x, t) to tEnd: adaptive schemes by accepted trial steps, fixed schemes by steps of dt
 // with the last one shortened. dt carries the step proposal across calls. Returns true on event.
 template <int N, typename S>
-bool Integrator<N, S>::advance(StateVectorT& x, S& t, const S& tEnd, S& dt, Recorder* rec,
-                               const char* where) {
+bool Integrator<N, S>::advance(StateVectorT& x, S& t, const S& tEnd, S& dt, const char* where) {
     using std::abs;
     using std::max;
     const S snap = S(1e-13) * max(S(1), abs(tEnd));
+    const bool adaptive = stepper_->isAdaptive();
     while (tEnd - t > snap) {
         S h = dt;
         const bool lastStep = !(t + h < tEnd - snap);
         if (lastStep)
             h = tEnd - t;
-        if (stepper_->isAdaptive()) {
+        if (adaptive) {
             int rejected = 0;
             S tTry = t;
             while (!stepper_->tryStep(*system_, x, tTry, h)) {
@@ -188,10 +132,7 @@ bool Integrator<N, S>::advance(StateVectorT& x, S& t, const S& tEnd, S& dt, Reco
             stepper_->doStep(*system_, x, t, h);
             t = lastStep ? tEnd : t + h;
         }
-        const bool stop = finishStep(x, t, where);
-        if (rec)
-            rec->record(x, t);
-        if (stop)
+        if (monitor_.afterStep(x, t))
             return true;
     }
     t = tEnd;
@@ -200,38 +141,34 @@ bool Integrator<N, S>::advance(StateVectorT& x, S& t, const S& tEnd, S& dt, Reco
 
 template <int N, typename S>
 void Integrator<N, S>::nSteps(StateVectorT& x, const S& t0, std::size_t n, const S& dt,
-                              Recorder* rec, const char* where) {
+                              StateArrayT* xs, TimeArrayT* ts, const char* where) {
     checkPositiveFinite(dt, where, "dt");
-    begin(x, t0, where);
-    if (rec) {
-        rec->xs->clear();
-        rec->ts->clear();
-        rec->xs->reserve(n + 1);
-        rec->ts->reserve(n + 1);
-        rec->record(x, t0);
+    if (xs) {
+        xs->clear();
+        ts->clear();
+        xs->reserve(n + 1);
+        ts->reserve(n + 1);
+        xs->push_back(x);
+        ts->push_back(t0);
     }
-    if (stepper_->isAdaptive()) {
-        S dtAdaptive = dt;
-        for (std::size_t k = 0; k < n; ++k) {
-            // Grid times from t0 + k dt, not by accumulation, so long runs do not drift.
-            S t = t0 + S(double(k)) * dt;
-            const S tNext = t0 + S(double(k + 1)) * dt;
-            // advance() runs the per-step checks itself and stops t at an event.
-            const bool stop = advance(x, t, tNext, dtAdaptive, nullptr, where);
-            if (rec)
-                rec->record(x, t);
-            if (stop)
-                return;
-        }
+    if (!stepper_->isAdaptive()) {
+        // The monitor records each grid step; the stepper runs its loop without virtual calls.
+        begin(x, t0, where, xs, ts);
+        stepper_->doSteps(*system_, x, t0, dt, n, monitor_);
         return;
     }
+    // Adaptive schemes take substeps of their own and report only the grid points.
+    begin(x, t0, where, nullptr, nullptr);
+    S dtAdaptive = dt;
     for (std::size_t k = 0; k < n; ++k) {
-        const S t = t0 + S(double(k)) * dt;
-        stepper_->doStep(*system_, x, t, dt);
+        // Grid times from t0 + k dt, not by accumulation, so long runs do not drift.
+        S t = t0 + S(double(k)) * dt;
         const S tNext = t0 + S(double(k + 1)) * dt;
-        const bool stop = finishStep(x, tNext, where);
-        if (rec)
-            rec->record(x, tNext);
+        const bool stop = advance(x, t, tNext, dtAdaptive, where);
+        if (xs) {
+            xs->push_back(x);
+            ts->push_back(t);
+        }
         if (stop)
             return;
     }
@@ -254,37 +191,35 @@ std::size_t Integrator<N, S>::numConstSteps(const S& t0, const S& tf, const S& d
 template <int N, typename S>
 void Integrator<N, S>::integrate_n_steps(StateVectorT& x, const S& t0, std::size_t numSteps,
                                          const S& dt) {
-    nSteps(x, t0, numSteps, dt, nullptr, "Integrator::integrate_n_steps");
+    nSteps(x, t0, numSteps, dt, nullptr, nullptr, "Integrator::integrate_n_steps");
 }
 
 template <int N, typename S>
 void Integrator<N, S>::integrate_n_steps(StateVectorT& x, const S& t0, std::size_t numSteps,
                                          const S& dt, StateArrayT& xs, TimeArrayT& ts) {
-    Recorder rec{&xs, &ts};
-    nSteps(x, t0, numSteps, dt, &rec, "Integrator::integrate_n_steps");
+    nSteps(x, t0, numSteps, dt, &xs, &ts, "Integrator::integrate_n_steps");
 }
 
 template <int N, typename S>
 void Integrator<N, S>::integrate_const(StateVectorT& x, const S& t0, const S& tf, const S& dt) {
     const char* where = "Integrator::integrate_const";
-    nSteps(x, t0, numConstSteps(t0, tf, dt, where), dt, nullptr, where);
+    nSteps(x, t0, numConstSteps(t0, tf, dt, where), dt, nullptr, nullptr, where);
 }
 
 template <int N, typename S>
 void Integrator<N, S>::integrate_const(StateVectorT& x, const S& t0, const S& tf, const S& dt,
                                        StateArrayT& xs, TimeArrayT& ts) {
     const char* where = "Integrator::integrate_const";
-    Recorder rec{&xs, &ts};
-    nSteps(x, t0, numConstSteps(t0, tf, dt, where), dt, &rec, where);
+    nSteps(x, t0, numConstSteps(t0, tf, dt, where), dt, &xs, &ts, where);
 }
 
 template <int N, typename S>
 void Integrator<N, S>::integrate_adaptive(StateVectorT& x, const S& t0, const S& tf, S dtInitial) {
     const char* where = "Integrator::integrate_adaptive";
     numConstSteps(t0, tf, dtInitial, where);  // validates dt and the interval
-    begin(x, t0, where);
+    begin(x, t0, where, nullptr, nullptr);
     S t = t0;
-    advance(x, t, tf, dtInitial, nullptr, where);
+    advance(x, t, tf, dtInitial, where);
 }
 
 template <int N, typename S>
@@ -292,14 +227,14 @@ void Integrator<N, S>::integrate_adaptive(StateVectorT& x, const S& t0, const S&
                                           StateArrayT& xs, TimeArrayT& ts, const S dtInitial) {
     const char* where = "Integrator::integrate_adaptive";
     numConstSteps(t0, tf, dtInitial, where);
-    begin(x, t0, where);
-    Recorder rec{&xs, &ts};
     xs.clear();
     ts.clear();
-    rec.record(x, t0);
+    xs.push_back(x);
+    ts.push_back(t0);
+    begin(x, t0, where, &xs, &ts);
     S t = t0;
     S dt = dtInitial;
-    advance(x, t, tf, dt, &rec, where);
+    advance(x, t, tf, dt, where);
 }
 
 template <int N, typename S>
@@ -310,15 +245,14 @@ void Integrator<N, S>::integrate_times(StateVectorT& x, const TimeArrayT& times,
     if (times.empty())
         throw ct::Error(std::string(where) + ": the time array is empty");
     times.verifyIncreasing(where);
-    begin(x, times.front(), where);
+    begin(x, times.front(), where, nullptr, nullptr);
     xs.clear();
     xs.reserve(times.size());
     xs.push_back(x);
     S dt = dtInitial;
     for (std::size_t k = 1; k < times.size(); ++k) {
         S t = times[k - 1];
-        const bool stop = advance(x, t, times[k], dt, nullptr, where);
-        if (stop)
+        if (advance(x, t, times[k], dt, where))
             return;
         xs.push_back(x);
     }

@@ -8,6 +8,7 @@
 #include "../types/TimeArray.h"
 #include "EventHandler.h"
 #include "IntegrationType.h"
+#include "StepMonitor.h"
 #include "steppers/StepperBase.h"
 
 namespace ct {
@@ -24,7 +25,7 @@ namespace core {
  */
 template <int STATE_DIM, typename SCALAR = double>
 class Integrator {
-  public:
+public:
     using StateVectorT = StateVector<STATE_DIM, SCALAR>;
     using StateArrayT = StateVectorArray<STATE_DIM, SCALAR>;
     using TimeArrayT = tpl::TimeArray<SCALAR>;
@@ -51,7 +52,7 @@ class Integrator {
     void addEventHandler(const EventHandlerPtr& handler);
     void clearEventHandlers() { eventHandlers_.clear(); }
     //! True if an event handler stopped the last integration early.
-    bool stoppedByEvent() const { return stoppedByEvent_; }
+    bool stoppedByEvent() const { return monitor_.stopped(); }
 
     //! numSteps steps of dt from t0 (adaptive schemes subdivide each step to their tolerance).
     void integrate_n_steps(StateVectorT& state, const SCALAR& startTime, std::size_t numSteps,
@@ -80,22 +81,12 @@ class Integrator {
     void integrate_times(StateVectorT& state, const TimeArrayT& timeTrajectory,
                          StateArrayT& stateTrajectory, const SCALAR& dtInitial = SCALAR(0.01));
 
-  private:
-    struct Recorder;
-
-    void begin(const StateVectorT& x, const SCALAR& t0, const char* where);
-    // The per-step checks; inline, with the rare paths kept out of line.
-    inline bool finishStep(StateVectorT& x, const SCALAR& t, const char* where);
-    void checkEvents(const StateVectorT& x, const SCALAR& t);
-    [[noreturn]] __attribute__((noinline, cold)) void throwNonFinite(StateVectorT& x,
-                                                                     const SCALAR& t,
-                                                                     const char* where);
-    [[noreturn]] __attribute__((noinline, cold)) void throwTooManySteps(const SCALAR& t,
-                                                                        const char* where) const;
-    bool advance(StateVectorT& x, SCALAR& t, const SCALAR& tEnd, SCALAR& dt, Recorder* rec,
-                 const char* where);
-    void nSteps(StateVectorT& x, const SCALAR& t0, std::size_t n, const SCALAR& dt, Recorder* rec,
-                const char* where);
+private:
+    void begin(const StateVectorT& x, const SCALAR& t0, const char* where, StateArrayT* xs,
+               TimeArrayT* ts);
+    bool advance(StateVectorT& x, SCALAR& t, const SCALAR& tEnd, SCALAR& dt, const char* where);
+    void nSteps(StateVectorT& x, const SCALAR& t0, std::size_t n, const SCALAR& dt, StateArrayT* xs,
+                TimeArrayT* ts, const char* where);
     std::size_t numConstSteps(const SCALAR& t0, const SCALAR& tf, const SCALAR& dt,
                               const char* where) const;
 
@@ -106,9 +97,7 @@ class Integrator {
     SCALAR absTol_ = SCALAR(1e-8);
     SCALAR relTol_ = SCALAR(1e-8);
     std::size_t maxNumSteps_ = 1000000;
-    std::size_t stepCount_ = 0;
-    bool stoppedByEvent_ = false;
-    StateVectorT lastFinite_;
+    StepMonitor<STATE_DIM, SCALAR> monitor_;
 };
 
 }  // namespace core

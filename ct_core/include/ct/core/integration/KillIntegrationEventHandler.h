@@ -16,7 +16,7 @@ namespace core {
  */
 template <int STATE_DIM, typename SCALAR = double>
 class KillIntegrationEventHandler : public EventHandler<STATE_DIM, SCALAR> {
-  public:
+public:
     using typename EventHandler<STATE_DIM, SCALAR>::StateVectorT;
 
     bool checkEvent(const StateVectorT&, const SCALAR&) override { return killed_.load(); }
@@ -26,7 +26,7 @@ class KillIntegrationEventHandler : public EventHandler<STATE_DIM, SCALAR> {
     void resetKill() { killed_.store(false); }
     bool isKilled() const { return killed_.load(); }
 
-  private:
+private:
     std::atomic<bool> killed_{false};
 };
 

@@ -16,7 +16,7 @@ namespace core {
  */
 template <int STATE_DIM, typename SCALAR>
 class SymplecticStepperFactory {
-  public:
+public:
     virtual ~SymplecticStepperFactory() = default;
     virtual std::unique_ptr<StepperBase<STATE_DIM, SCALAR>> createSymplecticStepper(
         IntegrationType type) const = 0;

@@ -30,7 +30,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM>
 class ControlSimulator {
-  public:
+public:
     using StateVectorT = StateVector<STATE_DIM, double>;
     using SystemT = ControlledSystem<STATE_DIM, CONTROL_DIM, double>;
     using ControllerT = Controller<STATE_DIM, CONTROL_DIM, double>;
@@ -66,7 +66,7 @@ class ControlSimulator {
     std::size_t numControllerUpdates() const { return controllerUpdates_.load(); }
     std::size_t numControlIterations() const { return controlIterations_.load(); }
 
-  protected:
+protected:
     //! Called by the control thread every control_dt with the latest state, before finish...().
     virtual void prepareControllerIteration(const StateVectorT& /*x*/, double /*simTime*/) {}
     //! Called by the control thread after prepare...(); typically computes and sets a controller.
@@ -74,7 +74,7 @@ class ControlSimulator {
     //! Called by the simulation thread after every step (keep it short).
     virtual void finishSystemIteration(const StateVectorT& /*x*/, double /*simTime*/) {}
 
-  private:
+private:
     void simulationLoop(double duration);
     void controlLoop(double duration);
     void recordError();

@@ -19,7 +19,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class ControlledSystem : public System<STATE_DIM, SCALAR> {
-  public:
+public:
     using Base = System<STATE_DIM, SCALAR>;
     using typename Base::StateVectorT;
     using typename Base::time_t;
@@ -91,7 +91,7 @@ class ControlledSystem : public System<STATE_DIM, SCALAR> {
         }
     }
 
-  protected:
+protected:
     int controlDim_;
     std::shared_ptr<ControllerT> controller_;
     ControlVectorT controlAction_;

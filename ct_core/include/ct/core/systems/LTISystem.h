@@ -14,7 +14,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class LTISystem : public LinearSystem<STATE_DIM, CONTROL_DIM, SCALAR> {
-  public:
+public:
     using Base = LinearSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::ControlVectorT;
     using typename Base::StateControlMatrixT;
@@ -57,7 +57,7 @@ class LTISystem : public LinearSystem<STATE_DIM, CONTROL_DIM, SCALAR> {
         B_ = B;
     }
 
-  private:
+private:
     StateMatrixT A_;
     StateControlMatrixT B_;
 };

@@ -15,7 +15,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class LinearSystem : public ControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR> {
-  public:
+public:
     using Base = ControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::ControllerT;
     using typename Base::ControlVectorT;

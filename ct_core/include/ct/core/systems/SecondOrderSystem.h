@@ -16,7 +16,7 @@ namespace core {
  */
 template <typename SCALAR = double>
 class SecondOrderSystem : public ControlledSystem<2, 1, SCALAR> {
-  public:
+public:
     using Base = ControlledSystem<2, 1, SCALAR>;
     using typename Base::ControllerT;
     using typename Base::ControlVectorT;
@@ -58,7 +58,7 @@ class SecondOrderSystem : public ControlledSystem<2, 1, SCALAR> {
     SCALAR zeta() const { return zeta_; }
     SCALAR g_dc() const { return g_dc_; }
 
-  private:
+private:
     SCALAR w_n_, w_n_square_, zeta_, g_dc_;
 };
 

@@ -23,7 +23,7 @@ template <int POS_DIM, int VEL_DIM, int CONTROL_DIM, typename SCALAR = double>
 class SymplecticSystem
     : public ControlledSystem<addDimensions(POS_DIM, VEL_DIM), CONTROL_DIM, SCALAR>,
       public SymplecticStepperFactory<addDimensions(POS_DIM, VEL_DIM), SCALAR> {
-  public:
+public:
     static constexpr int STATE_DIM = addDimensions(POS_DIM, VEL_DIM);
     using Base = ControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::ControllerT;
@@ -91,7 +91,7 @@ class SymplecticSystem
     int positionDim() const { return positionDim_; }
     int velocityDim() const { return velocityDim_; }
 
-  private:
+private:
     int positionDim_;
     int velocityDim_;
     PositionVectorT p_, pDot_;

@@ -16,7 +16,7 @@ namespace core {
  */
 template <int STATE_DIM, typename SCALAR = double>
 class System {
-  public:
+public:
     using StateVectorT = StateVector<STATE_DIM, SCALAR>;
     using time_t = SCALAR;
     using Scalar = SCALAR;
@@ -47,7 +47,7 @@ class System {
     //! The state dimension n (STATE_DIM for fixed sizes).
     int stateDim() const { return stateDim_; }
 
-  protected:
+protected:
     SYSTEM_TYPE type_;
     int stateDim_;
 };

@@ -18,7 +18,7 @@ namespace core {
  */
 template <typename T>
 class DiscreteArray : public std::vector<T> {
-  public:
+public:
     using Base = std::vector<T>;
     using Base::Base;
 
@@ -58,7 +58,7 @@ class DiscreteArray : public std::vector<T> {
         return (*this)[i];
     }
 
-  private:
+private:
     void checkIndex(std::size_t i) const {
         if (i >= this->size()) {
             std::ostringstream os;

@@ -18,7 +18,7 @@ namespace core {
  */
 template <typename T, typename SCALAR = double>
 class DiscreteTrajectoryBase {
-  public:
+public:
     using value_type = T;
     using DataArray = DiscreteArray<T>;
     using Times = tpl::TimeArray<SCALAR>;
@@ -63,7 +63,7 @@ class DiscreteTrajectoryBase {
     void setExtrapolation(bool enabled) { extrapolate_ = enabled; }
     bool getExtrapolation() const { return extrapolate_; }
 
-  private:
+private:
     void verify(const char* where) const;
 
     Times time_;

@@ -19,7 +19,7 @@ namespace tpl {
  */
 template <typename SCALAR = double>
 class TimeArray : public DiscreteArray<SCALAR> {
-  public:
+public:
     using Base = DiscreteArray<SCALAR>;
     using Base::Base;
 
@@ -72,7 +72,7 @@ class TimeArray : public DiscreteArray<SCALAR> {
         }
     }
 
-  private:
+private:
     void requireNonEmpty(const char* what) const {
         if (this->empty())
             throw ct::Error(std::string("TimeArray::") + what + ": the array is empty");

@@ -21,7 +21,7 @@ namespace core {
  * `TrajectoryCsvWriter w(ts); w.add("x", xs, {"pos", "vel"}); w.add("u", us); w.write("out.csv");`
  */
 class TrajectoryCsvWriter {
-  public:
+public:
     explicit TrajectoryCsvWriter(const TimeArray& times);
 
     //! Adds the coefficients of each entry of values as columns.
@@ -39,7 +39,7 @@ class TrajectoryCsvWriter {
 
     std::size_t numColumns() const { return columns_.size() + 1; }
 
-  private:
+private:
     void addColumns(const std::string& prefix, std::size_t width, std::size_t rows,
                     const std::vector<std::string>& names, const std::vector<double>& rowMajor);
 

@@ -11,21 +11,19 @@ namespace core {
  * Usage: `Integrator<2> integ(sys, EULERCT);`
  */
 template <int STATE_DIM, typename SCALAR>
-class EulerCTStepper final : public StepperBase<STATE_DIM, SCALAR> {
-  public:
-    using typename StepperBase<STATE_DIM, SCALAR>::StateVectorT;
+class EulerCTStepper final
+    : public FixedStepper<EulerCTStepper<STATE_DIM, SCALAR>, STATE_DIM, SCALAR> {
+public:
+    using StateVectorT = StateVector<STATE_DIM, SCALAR>;
 
-    std::unique_ptr<StepperBase<STATE_DIM, SCALAR>> clone() const override {
-        return std::make_unique<EulerCTStepper>(*this);
-    }
     void initialize(const StateVectorT& x) override { dx_.resizeLike(x); }
-    void doStep(System<STATE_DIM, SCALAR>& system, StateVectorT& x, const SCALAR& t,
-                const SCALAR& dt) override {
+    void step(System<STATE_DIM, SCALAR>& system, StateVectorT& x, const SCALAR& t,
+              const SCALAR& dt) {
         system.computeDynamics(x, t, dx_);
         x += dt * dx_;
     }
 
-  private:
+private:
     StateVectorT dx_;
 };
 

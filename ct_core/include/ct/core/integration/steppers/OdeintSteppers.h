@@ -79,20 +79,18 @@ using BulirschStoer = bno::bulirsch_stoer<State<N, S>, S, State<N, S>, S, bno::r
  * Usage (inside Integrator): `std::make_unique<OdeintFixedStepper<RungeKutta4<N, S>, N, S>>()`
  */
 template <typename OdeintStepper, int STATE_DIM, typename SCALAR>
-class OdeintFixedStepper final : public StepperBase<STATE_DIM, SCALAR> {
-  public:
-    using typename StepperBase<STATE_DIM, SCALAR>::StateVectorT;
+class OdeintFixedStepper final
+    : public FixedStepper<OdeintFixedStepper<OdeintStepper, STATE_DIM, SCALAR>, STATE_DIM, SCALAR> {
+public:
+    using StateVectorT = StateVector<STATE_DIM, SCALAR>;
 
-    std::unique_ptr<StepperBase<STATE_DIM, SCALAR>> clone() const override {
-        return std::make_unique<OdeintFixedStepper>(*this);
-    }
     void initialize(const StateVectorT&) override {}
-    void doStep(System<STATE_DIM, SCALAR>& system, StateVectorT& x, const SCALAR& t,
-                const SCALAR& dt) override {
+    void step(System<STATE_DIM, SCALAR>& system, StateVectorT& x, const SCALAR& t,
+              const SCALAR& dt) {
         stepper_.do_step(SystemFunctor<STATE_DIM, SCALAR>{&system}, x, t, dt);
     }
 
-  private:
+private:
     OdeintStepper stepper_;
 };
 
@@ -104,7 +102,7 @@ class OdeintFixedStepper final : public StepperBase<STATE_DIM, SCALAR> {
  */
 template <typename ErrorStepper, int STATE_DIM, typename SCALAR>
 class OdeintControlledStepper final : public StepperBase<STATE_DIM, SCALAR> {
-  public:
+public:
     using typename StepperBase<STATE_DIM, SCALAR>::StateVectorT;
     using Controlled = typename bno::result_of::make_controlled<ErrorStepper>::type;
 
@@ -132,7 +130,7 @@ class OdeintControlledStepper final : public StepperBase<STATE_DIM, SCALAR> {
         stepper_ = bno::make_controlled(absTol, relTol, ErrorStepper());
     }
 
-  private:
+private:
     Controlled stepper_;
 };
 
@@ -143,7 +141,7 @@ class OdeintControlledStepper final : public StepperBase<STATE_DIM, SCALAR> {
  */
 template <int STATE_DIM, typename SCALAR>
 class OdeintBulirschStoerStepper final : public StepperBase<STATE_DIM, SCALAR> {
-  public:
+public:
     using typename StepperBase<STATE_DIM, SCALAR>::StateVectorT;
 
     OdeintBulirschStoerStepper(const SCALAR& absTol, const SCALAR& relTol)
@@ -182,7 +180,7 @@ class OdeintBulirschStoerStepper final : public StepperBase<STATE_DIM, SCALAR> {
         stepper_ = BulirschStoer<STATE_DIM, SCALAR>(absTol, relTol);
     }
 
-  private:
+private:
     SCALAR absTol_, relTol_;
     BulirschStoer<STATE_DIM, SCALAR> stepper_;
 };

@@ -12,13 +12,10 @@ namespace core {
  * Usage: `Integrator<2> integ(sys, RK4CT);`
  */
 template <int STATE_DIM, typename SCALAR>
-class RK4CTStepper final : public StepperBase<STATE_DIM, SCALAR> {
-  public:
-    using typename StepperBase<STATE_DIM, SCALAR>::StateVectorT;
+class RK4CTStepper final : public FixedStepper<RK4CTStepper<STATE_DIM, SCALAR>, STATE_DIM, SCALAR> {
+public:
+    using StateVectorT = StateVector<STATE_DIM, SCALAR>;
 
-    std::unique_ptr<StepperBase<STATE_DIM, SCALAR>> clone() const override {
-        return std::make_unique<RK4CTStepper>(*this);
-    }
     void initialize(const StateVectorT& x) override {
         k1_.resizeLike(x);
         k2_.resizeLike(x);
@@ -26,21 +23,25 @@ class RK4CTStepper final : public StepperBase<STATE_DIM, SCALAR> {
         k4_.resizeLike(x);
         xTmp_.resizeLike(x);
     }
-    void doStep(System<STATE_DIM, SCALAR>& system, StateVectorT& x, const SCALAR& t,
-                const SCALAR& dt) override {
-        const SCALAR halfDt = dt * SCALAR(0.5);
-        const SCALAR tHalf = t + halfDt;
-        system.computeDynamics(x, t, k1_);
+    void step(System<STATE_DIM, SCALAR>& system, StateVectorT& x, const SCALAR& t,
+              const SCALAR& dt) {
+        // Local copies: the references could alias the stage vectors the system writes.
+        const SCALAR h = dt;
+        const SCALAR t0 = t;
+        const SCALAR halfDt = h * SCALAR(0.5);
+        const SCALAR tHalf = t0 + halfDt;
+        const SCALAR tEnd = t0 + h;
+        system.computeDynamics(x, t0, k1_);
         xTmp_ = x + halfDt * k1_;
         system.computeDynamics(xTmp_, tHalf, k2_);
         xTmp_ = x + halfDt * k2_;
         system.computeDynamics(xTmp_, tHalf, k3_);
-        xTmp_ = x + dt * k3_;
-        system.computeDynamics(xTmp_, t + dt, k4_);
-        x += (dt / SCALAR(6)) * (k1_ + SCALAR(2) * (k2_ + k3_) + k4_);
+        xTmp_ = x + h * k3_;
+        system.computeDynamics(xTmp_, tEnd, k4_);
+        x += (h / SCALAR(6)) * (k1_ + SCALAR(2) * (k2_ + k3_) + k4_);
     }
 
-  private:
+private:
     StateVectorT k1_, k2_, k3_, k4_, xTmp_;
 };
 

@@ -17,20 +17,17 @@ class SymplecticSystem;
  * Usage: `Integrator<2> integ(pendulum, EULER_SYM);`
  */
 template <int POS_DIM, int VEL_DIM, int CONTROL_DIM, typename SCALAR>
-class SymplecticEulerStepper final : public StepperBase<addDimensions(POS_DIM, VEL_DIM), SCALAR> {
-  public:
+class SymplecticEulerStepper final
+    : public FixedStepper<SymplecticEulerStepper<POS_DIM, VEL_DIM, CONTROL_DIM, SCALAR>,
+                          addDimensions(POS_DIM, VEL_DIM), SCALAR> {
+public:
     using SystemT = SymplecticSystem<POS_DIM, VEL_DIM, CONTROL_DIM, SCALAR>;
     static constexpr int N = addDimensions(POS_DIM, VEL_DIM);
-    using Base = StepperBase<N, SCALAR>;
-    using typename Base::StateVectorT;
+    using StateVectorT = StateVector<N, SCALAR>;
 
-    std::unique_ptr<Base> clone() const override {
-        return std::make_unique<SymplecticEulerStepper>(*this);
-    }
     void initialize(const StateVectorT& x) override { xTmp_.resizeLike(x); }
 
-    void doStep(System<N, SCALAR>& base, StateVectorT& x, const SCALAR& t,
-                const SCALAR& dt) override {
+    void step(System<N, SCALAR>& base, StateVectorT& x, const SCALAR& t, const SCALAR& dt) {
         // Integrator creates this stepper only through the system's own factory.
         auto& sys = static_cast<SystemT&>(base);
         const int np = sys.positionDim();
@@ -47,7 +44,7 @@ class SymplecticEulerStepper final : public StepperBase<addDimensions(POS_DIM, V
         x.tail(nv) = v_;
     }
 
-  private:
+private:
     typename SystemT::PositionVectorT p_, pDot_;
     typename SystemT::VelocityVectorT v_, vDot_;
     typename SystemT::ControlVectorT u_;

@@ -23,24 +23,21 @@ class SymplecticSystem;
  * The input u_k = pi(x_k, t_k) is held over the step. Usage: `Integrator<2> i(pendulum, RK_SYM);`
  */
 template <int POS_DIM, int VEL_DIM, int CONTROL_DIM, typename SCALAR>
-class SymplecticRKNStepper final : public StepperBase<addDimensions(POS_DIM, VEL_DIM), SCALAR> {
-  public:
+class SymplecticRKNStepper final
+    : public FixedStepper<SymplecticRKNStepper<POS_DIM, VEL_DIM, CONTROL_DIM, SCALAR>,
+                          addDimensions(POS_DIM, VEL_DIM), SCALAR> {
+public:
     using SystemT = SymplecticSystem<POS_DIM, VEL_DIM, CONTROL_DIM, SCALAR>;
     static constexpr int N = addDimensions(POS_DIM, VEL_DIM);
-    using Base = StepperBase<N, SCALAR>;
-    using typename Base::StateVectorT;
+    using StateVectorT = StateVector<N, SCALAR>;
     using PosT = typename SystemT::PositionVectorT;
     using VelT = typename SystemT::VelocityVectorT;
     using OdeintStepper = boost::numeric::odeint::symplectic_rkn_sb3a_mclachlan<
         PosT, VelT, SCALAR, PosT, VelT, SCALAR, boost::numeric::odeint::range_algebra>;
 
-    std::unique_ptr<Base> clone() const override {
-        return std::make_unique<SymplecticRKNStepper>(*this);
-    }
     void initialize(const StateVectorT& x) override { xTmp_.resizeLike(x); }
 
-    void doStep(System<N, SCALAR>& base, StateVectorT& x, const SCALAR& t,
-                const SCALAR& dt) override {
+    void step(System<N, SCALAR>& base, StateVectorT& x, const SCALAR& t, const SCALAR& dt) {
         auto& sys = static_cast<SystemT&>(base);
         const int np = sys.positionDim();
         const int nv = sys.velocityDim();
@@ -64,7 +61,7 @@ class SymplecticRKNStepper final : public StepperBase<addDimensions(POS_DIM, VEL
         x.tail(nv) = v_;
     }
 
-  private:
+private:
     OdeintStepper stepper_;
     PosT p_;
     VelT v_;

@@ -18,7 +18,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class DiscreteControlledSystem : public DiscreteSystem<STATE_DIM, SCALAR> {
-  public:
+public:
     using Base = DiscreteSystem<STATE_DIM, SCALAR>;
     using typename Base::StateVectorT;
     using ControlVectorT = ControlVector<CONTROL_DIM, SCALAR>;
@@ -75,7 +75,7 @@ class DiscreteControlledSystem : public DiscreteSystem<STATE_DIM, SCALAR> {
     const ControlVectorT& getLastControlAction() const { return controlAction_; }
     int controlDim() const { return controlDim_; }
 
-  protected:
+protected:
     int controlDim_;
     std::shared_ptr<ControllerT> controller_;
     ControlVectorT controlAction_;

@@ -13,7 +13,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class DiscreteLTISystem : public DiscreteLinearSystem<STATE_DIM, CONTROL_DIM, SCALAR> {
-  public:
+public:
     using Base = DiscreteLinearSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::ControlVectorT;
     using typename Base::StateControlMatrixT;
@@ -50,7 +50,7 @@ class DiscreteLTISystem : public DiscreteLinearSystem<STATE_DIM, CONTROL_DIM, SC
         B_ = B;
     }
 
-  private:
+private:
     StateMatrixT A_;
     StateControlMatrixT B_;
 };

@@ -14,7 +14,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class DiscreteLinearSystem : public DiscreteControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR> {
-  public:
+public:
     using Base = DiscreteControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::ControlVectorT;
     using typename Base::StateVectorT;
@@ -40,7 +40,7 @@ class DiscreteLinearSystem : public DiscreteControlledSystem<STATE_DIM, CONTROL_
         xNext.noalias() += B_ * u;
     }
 
-  private:
+private:
     StateMatrixT A_;
     StateControlMatrixT B_;
 };

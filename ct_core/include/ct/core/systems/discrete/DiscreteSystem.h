@@ -14,7 +14,7 @@ namespace core {
  */
 template <int STATE_DIM, typename SCALAR = double>
 class DiscreteSystem {
-  public:
+public:
     using StateVectorT = StateVector<STATE_DIM, SCALAR>;
     using Scalar = SCALAR;
 
@@ -38,7 +38,7 @@ class DiscreteSystem {
     SYSTEM_TYPE getType() const { return type_; }
     int stateDim() const { return stateDim_; }
 
-  protected:
+protected:
     SYSTEM_TYPE type_;
     int stateDim_;
 };

@@ -21,7 +21,7 @@ namespace core {
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
 class SystemDiscretizer : public DiscreteControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR> {
-  public:
+public:
     using Base = DiscreteControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::ControlVectorT;
     using typename Base::StateVectorT;
@@ -43,7 +43,7 @@ class SystemDiscretizer : public DiscreteControlledSystem<STATE_DIM, CONTROL_DIM
     IntegrationType getIntegrationType() const { return integrator_.getIntegrationType(); }
     const std::shared_ptr<ContinuousSystemT>& getContinuousSystem() const { return system_; }
 
-  private:
+private:
     static const ContinuousSystemT& nonNull(const std::shared_ptr<ContinuousSystemT>& system);
     static std::shared_ptr<ContinuousSystemT> cloneWithHold(
         const std::shared_ptr<ContinuousSystemT>& system,
