@@ -7,9 +7,14 @@ function(ct_add_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARG_LIBS})
   ct_set_warnings(${name})
+  # gtest_discover_tests flattens PROPERTIES into one list, so each test gets a single label.
+  set(label unit)
+  if(ARG_LABELS)
+    list(GET ARG_LABELS 0 label)
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "unit;${ARG_LABELS}"
+    PROPERTIES LABELS ${label}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

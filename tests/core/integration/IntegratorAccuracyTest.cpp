@@ -27,6 +27,10 @@ struct OrderCase {
     double maxError;       // at dt, a sanity bound
 };
 
+void PrintTo(const OrderCase& c, std::ostream* os) {
+    *os << toString(c.type) << " dt=" << c.dt;
+}
+
 class FixedStepOrder : public ::testing::TestWithParam<OrderCase> {};
 }  // namespace
 
@@ -48,8 +52,21 @@ INSTANTIATE_TEST_SUITE_P(Core, FixedStepOrder,
                                            OrderCase{RK4CT, 2e-2, 16.0, 1e-5}),
                          [](const auto& p) { return toString(p.param.type); });
 
-TEST(Integrator, RK4MatchesTheMatrixExponentialOfALinearSystem) {
-    // A 4-state LTI system with complex and real modes; x(T) = expm(A T) x0.
+namespace {
+struct ExpmCase {
+    IntegrationType type;
+    std::size_t steps;  // over T = 3 s
+    double tolerance;   // on |x(T) - expm(A T) x0|
+};
+void PrintTo(const ExpmCase& c, std::ostream* os) {
+    *os << toString(c.type) << " steps=" << c.steps;
+}
+class MatrixExponential : public ::testing::TestWithParam<ExpmCase> {};
+}  // namespace
+
+TEST_P(MatrixExponential, LinearSystemMatchesExpmAt) {
+    // A 4-state LTI system with two lightly damped coupled modes; x(T) = expm(A T) x0, computed by
+    // Eigen's MatrixFunctions module (Pade approximation with scaling and squaring).
     StateMatrix<4> A;
     A << 0, 1, 0, 0,       //
         -2, -0.3, 0.5, 0,  //
@@ -59,13 +76,24 @@ TEST(Integrator, RK4MatchesTheMatrixExponentialOfALinearSystem) {
     const StateVector<4> x0(1.0, -0.5, 0.3, 0.2);
     const double T = 3.0;
     const StateVector<4> exact = (A * T).exp() * x0;
-    for (IntegrationType type : {RK4, RK4CT}) {
-        Integrator<4> integrator(lti, type);
-        StateVector<4> x = x0;
-        integrator.integrate_n_steps(x, 0.0, 3000, T / 3000);
-        EXPECT_LT((x - exact).norm(), 1e-11) << toString(type);
-    }
+    const ExpmCase c = GetParam();
+    Integrator<4> integrator(lti, c.type);
+    integrator.setTolerances(1e-10, 1e-10);
+    StateVector<4> x = x0;
+    integrator.integrate_n_steps(x, 0.0, c.steps, T / double(c.steps));
+    EXPECT_LT((x - exact).norm(), c.tolerance) << toString(c.type);
 }
+
+// Tolerances: Euler's global error is O(dt) (about 2e-3 at dt = 3e-5 here), the midpoint rule's
+// O(dt^2), RK4's O(dt^4); the adaptive schemes hold 1e-10 per step.
+INSTANTIATE_TEST_SUITE_P(
+    Core, MatrixExponential,
+    ::testing::Values(ExpmCase{EULER, 100000, 5e-3}, ExpmCase{EULERCT, 100000, 5e-3},
+                      ExpmCase{MODIFIED_MIDPOINT, 3000, 1e-5}, ExpmCase{RK4, 3000, 1e-11},
+                      ExpmCase{RK4CT, 3000, 1e-11}, ExpmCase{ODE45, 30, 1e-8},
+                      ExpmCase{RK5VARIABLE, 30, 1e-8}, ExpmCase{RK78, 30, 1e-8},
+                      ExpmCase{BULIRSCHSTOER, 30, 1e-8}),
+    [](const auto& p) { return toString(p.param.type); });
 
 TEST(Integrator, RecordsTheTrajectoryItPasses) {
     auto osc = std::make_shared<SecondOrderSystem<>>(kW, kZeta);

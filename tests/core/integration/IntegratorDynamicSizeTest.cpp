@@ -23,9 +23,9 @@ TEST_P(DynamicSize, FixedAndDynamicInstantiationsAgree) {
     ASSERT_EQ(tsf.size(), tsd.size()) << toString(type);
     for (std::size_t k = 0; k < tsf.size(); ++k) {
         EXPECT_DOUBLE_EQ(tsf[k], tsd[k]);
-        EXPECT_NEAR((xsf[k] - xsd[k]).norm(), 0.0, 1e-14) << toString(type) << " k = " << k;
+        EXPECT_TRUE(xsf[k] == xsd[k]) << toString(type) << " k = " << k;
     }
-    EXPECT_NEAR((xf - xd).norm(), 0.0, 1e-14);
+    EXPECT_TRUE(xf == xd);
 }
 
 INSTANTIATE_TEST_SUITE_P(Core, DynamicSize,
