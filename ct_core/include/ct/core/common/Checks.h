@@ -64,6 +64,28 @@ void checkPositiveFinite(const SCALAR& value, const char* where, const char* wha
     }
 }
 
+//! Throws unless A is n x n, B is n x m and both are finite (linear models x' = A x + B u).
+template <typename DerivedA, typename DerivedB>
+void checkLinearModel(const Eigen::MatrixBase<DerivedA>& A, const Eigen::MatrixBase<DerivedB>& B,
+                      Eigen::Index n, Eigen::Index m, const char* where) {
+    checkShape(A, n, n, where, "A");
+    checkShape(B, n, m, where, "B");
+    checkFinite(A, where, "A");
+    checkFinite(B, where, "B");
+}
+
+//! Throws unless a controller returned as many inputs as the system has.
+template <typename Derived>
+void checkControllerOutput(const Eigen::MatrixBase<Derived>& u, Eigen::Index controlDim,
+                           const char* where) {
+    if (Derived::RowsAtCompileTime == Eigen::Dynamic && u.size() != controlDim) {
+        std::ostringstream os;
+        os << where << ": the controller returned " << u.size() << " inputs, the system has "
+           << controlDim;
+        throw ct::Error(os.str());
+    }
+}
+
 //! Throws unless a run-time dimension given to a constructor fits the compile-time one.
 inline void checkDimensionArgument(int compileTimeDim, int runTimeDim, const char* where,
                                    const char* what) {

@@ -80,12 +80,7 @@ public:
     void computeControlAction(const StateVectorT& state, const time_t& t, ControlVectorT& u) {
         if (controller_) {
             controller_->computeControl(state, t, u);
-            if (CONTROL_DIM == Eigen::Dynamic && u.size() != controlDim_) {
-                std::ostringstream os;
-                os << "ControlledSystem::computeDynamics: the controller returned " << u.size()
-                   << " inputs, the system has " << controlDim_;
-                throw ct::Error(os.str());
-            }
+            checkControllerOutput(u, controlDim_, "ControlledSystem::computeDynamics");
         } else {
             u.setZero(controlDim_);
         }

@@ -48,11 +48,7 @@ public:
     const StateControlMatrixT& B() const { return B_; }
     //! Replaces A and B; the dimensions must stay those of the system.
     void setAandB(const StateMatrixT& A, const StateControlMatrixT& B) {
-        const char* where = "LTISystem";
-        checkShape(A, this->stateDim(), this->stateDim(), where, "A");
-        checkShape(B, this->stateDim(), this->controlDim(), where, "B");
-        checkFinite(A, where, "A");
-        checkFinite(B, where, "B");
+        checkLinearModel(A, B, this->stateDim(), this->controlDim(), "LTISystem");
         A_ = A;
         B_ = B;
     }

@@ -55,12 +55,8 @@ public:
                            StateVectorT& stateNext) override {
         if (controller_) {
             controller_->computeControl(state, n, controlAction_);
-            if (CONTROL_DIM == Eigen::Dynamic && controlAction_.size() != controlDim_) {
-                std::ostringstream os;
-                os << "DiscreteControlledSystem::propagateDynamics: the controller returned "
-                   << controlAction_.size() << " inputs, the system has " << controlDim_;
-                throw ct::Error(os.str());
-            }
+            checkControllerOutput(controlAction_, controlDim_,
+                                  "DiscreteControlledSystem::propagateDynamics");
         } else {
             controlAction_.setZero(controlDim_);
         }

@@ -41,11 +41,7 @@ public:
     const StateMatrixT& A() const { return A_; }
     const StateControlMatrixT& B() const { return B_; }
     void setAandB(const StateMatrixT& A, const StateControlMatrixT& B) {
-        const char* where = "DiscreteLTISystem";
-        checkShape(A, this->stateDim(), this->stateDim(), where, "A");
-        checkShape(B, this->stateDim(), this->controlDim(), where, "B");
-        checkFinite(A, where, "A");
-        checkFinite(B, where, "B");
+        checkLinearModel(A, B, this->stateDim(), this->controlDim(), "DiscreteLTISystem");
         A_ = A;
         B_ = B;
     }
