@@ -12,7 +12,10 @@ set(CORE_TESTS
   integration/IntegratorAdaptiveTest
   integration/SymplecticIntegratorTest
   integration/IntegratorInputTest
-  integration/IntegratorDynamicSizeTest)
+  integration/IntegratorDynamicSizeTest
+  derivatives/DerivativesEnginesTest
+  linearization/LinearizersTest
+  sensitivity/SensitivityApproximationTest)
 foreach(test ${CORE_TESTS})
   get_filename_component(name ${test} NAME)
   ct_add_test(core_${name} ${test}.cpp LIBS ct::core)

@@ -47,3 +47,13 @@
 #include "integration/KillIntegrationEventHandler.h"
 
 #include "simulation/ControlSimulator.h"
+
+#include "derivatives/ADScalar.h"
+#include "derivatives/Derivatives.h"
+#include "derivatives/DerivativesAD.h"
+#include "derivatives/DerivativesNumDiff.h"
+#include "linearization/AutoDiffLinearizer.h"
+#include "linearization/DiscreteSystemLinearizer.h"
+#include "linearization/DiscreteSystemLinearizerAD.h"
+#include "linearization/SystemLinearizer.h"
+#include "sensitivity/SensitivityApproximation.h"

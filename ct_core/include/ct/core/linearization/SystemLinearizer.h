@@ -1,0 +1,123 @@
+#pragma once
+
+#include <memory>
+
+#include "../derivatives/NumDiffStep.h"
+#include "../systems/ControlledSystem.h"
+#include "../systems/LinearSystem.h"
+
+namespace ct {
+namespace core {
+
+/**
+ * @brief Linearises a ControlledSystem by finite differences: A = df/dx, B = df/du at (x, u, t).
+ *
+ * Forward differences by default (n + m + 1 evaluations), central ones on request (2(n + m),
+ * error O(h^2)). It works on its own clone of the system, so clones of the linearizer can run in
+ * parallel. Usage: `SystemLinearizer<2, 1> lin(system, true); const auto& A =
+ * lin.getDerivativeState(x, u);`
+ */
+template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
+class SystemLinearizer : public LinearSystem<STATE_DIM, CONTROL_DIM, SCALAR> {
+public:
+    using Base = LinearSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
+    using typename Base::ControlVectorT;
+    using typename Base::StateControlMatrixT;
+    using typename Base::StateMatrixT;
+    using typename Base::StateVectorT;
+    using typename Base::time_t;
+    using SystemT = ControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
+
+    explicit SystemLinearizer(const std::shared_ptr<SystemT>& system, bool central = false)
+        : Base(nonNull(system).stateDim(), nonNull(system).controlDim()),
+          system_(system->clone()),
+          central_(central) {
+        A_.setZero(this->stateDim(), this->stateDim());
+        B_.setZero(this->stateDim(), this->controlDim());
+    }
+    SystemLinearizer(const SystemLinearizer& other)
+        : Base(other),
+          system_(other.system_->clone()),
+          central_(other.central_),
+          A_(other.A_),
+          B_(other.B_) {}
+    SystemLinearizer* clone() const override { return new SystemLinearizer(*this); }
+
+    const StateMatrixT& getDerivativeState(const StateVectorT& x, const ControlVectorT& u,
+                                           const time_t t = time_t(0)) override {
+        linearize(x, u, t);
+        return A_;
+    }
+    const StateControlMatrixT& getDerivativeControl(const StateVectorT& x, const ControlVectorT& u,
+                                                    const time_t t = time_t(0)) override {
+        linearize(x, u, t);
+        return B_;
+    }
+    void getDerivatives(StateMatrixT& A, StateControlMatrixT& B, const StateVectorT& x,
+                        const ControlVectorT& u, const time_t t = time_t(0)) override {
+        linearize(x, u, t);
+        A = A_;
+        B = B_;
+    }
+
+    //! The nonlinear dynamics f(x, u, t) of the wrapped system.
+    void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
+                                   StateVectorT& dx) override {
+        system_->computeControlledDynamics(x, t, u, dx);
+    }
+
+private:
+    static const SystemT& nonNull(const std::shared_ptr<SystemT>& system) {
+        if (!system)
+            throw ct::Error("SystemLinearizer: the system is null");
+        return *system;
+    }
+
+    void linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) {
+        const char* where = "SystemLinearizer";
+        checkSize(x, this->stateDim(), where, "state x");
+        checkSize(u, this->controlDim(), where, "control u");
+        checkFinite(x, where, "state x");
+        checkFinite(u, where, "control u");
+        if (!central_)
+            system_->computeControlledDynamics(x, t, u, f0_);
+        xTmp_ = x;
+        uTmp_ = u;
+        for (Eigen::Index i = 0; i < x.size(); ++i) {
+            const SCALAR h = numDiffStep(x(i), central_);
+            xTmp_(i) = x(i) + h;
+            system_->computeControlledDynamics(xTmp_, t, u, fPlus_);
+            if (central_) {
+                xTmp_(i) = x(i) - h;
+                system_->computeControlledDynamics(xTmp_, t, u, fMinus_);
+                A_.col(i) = (fPlus_ - fMinus_) / (SCALAR(2) * h);
+            } else {
+                A_.col(i) = (fPlus_ - f0_) / h;
+            }
+            xTmp_(i) = x(i);
+        }
+        for (Eigen::Index j = 0; j < u.size(); ++j) {
+            const SCALAR h = numDiffStep(u(j), central_);
+            uTmp_(j) = u(j) + h;
+            system_->computeControlledDynamics(x, t, uTmp_, fPlus_);
+            if (central_) {
+                uTmp_(j) = u(j) - h;
+                system_->computeControlledDynamics(x, t, uTmp_, fMinus_);
+                B_.col(j) = (fPlus_ - fMinus_) / (SCALAR(2) * h);
+            } else {
+                B_.col(j) = (fPlus_ - f0_) / h;
+            }
+            uTmp_(j) = u(j);
+        }
+    }
+
+    std::shared_ptr<SystemT> system_;
+    bool central_;
+    StateMatrixT A_;
+    StateControlMatrixT B_;
+    StateVectorT xTmp_, f0_, fPlus_, fMinus_;
+    ControlVectorT uTmp_;
+};
+
+}  // namespace core
+}  // namespace ct
