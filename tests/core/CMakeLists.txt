@@ -15,7 +15,8 @@ set(CORE_TESTS
   integration/IntegratorDynamicSizeTest
   derivatives/DerivativesEnginesTest
   linearization/LinearizersTest
-  sensitivity/SensitivityApproximationTest)
+  sensitivity/SensitivityApproximationTest
+  sensitivity/SensitivityIntegratorTest)
 foreach(test ${CORE_TESTS})
   get_filename_component(name ${test} NAME)
   ct_add_test(core_${name} ${test}.cpp LIBS ct::core)

@@ -57,3 +57,4 @@
 #include "linearization/DiscreteSystemLinearizerAD.h"
 #include "linearization/SystemLinearizer.h"
 #include "sensitivity/SensitivityApproximation.h"
+#include "sensitivity/SensitivityIntegrator.h"
