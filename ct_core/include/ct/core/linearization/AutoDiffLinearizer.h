@@ -1,11 +1,11 @@
 #pragma once
 
 #include <memory>
-#include <sstream>
 
 #include "../derivatives/ADScalar.h"
 #include "../systems/ControlledSystem.h"
 #include "../systems/LinearSystem.h"
+#include "ADJacobians.h"
 
 namespace ct {
 namespace core {
@@ -29,31 +29,19 @@ public:
     using typename Base::StateVectorT;
     using typename Base::time_t;
     using ADSystemT = ControlledSystem<STATE_DIM, CONTROL_DIM, AD_SCALAR>;
-    using DerivativeT = typename AD_SCALAR::DerType;
 
     explicit AutoDiffLinearizer(const std::shared_ptr<ADSystemT>& system)
-        : Base(nonNull(system).stateDim(), nonNull(system).controlDim()), system_(system->clone()) {
-        const int n = this->stateDim(), m = this->controlDim();
-        constexpr int K = DerivativeT::RowsAtCompileTime;
-        if (K != Eigen::Dynamic && K != n + m) {
-            std::ostringstream os;
-            os << "AutoDiffLinearizer: the AD scalar carries " << K
-               << " directions, the system needs " << n + m << " (state + control); use ADScalarN<"
-               << n + m << "> or ADScalar";
-            throw ct::Error(os.str());
-        }
-        xAD_.resize(n);
-        uAD_.resize(m);
-        dxAD_.resize(n);
-        A_.setZero(n, n);
-        B_.setZero(n, m);
+        : Base(nonNull(system).stateDim(), nonNull(system).controlDim()),
+          system_(system->clone()),
+          ad_(this->stateDim(), this->controlDim(), "AutoDiffLinearizer") {
+        A_.setZero(this->stateDim(), this->stateDim());
+        B_.setZero(this->stateDim(), this->controlDim());
     }
     AutoDiffLinearizer(const AutoDiffLinearizer& other)
         : Base(other),
           system_(other.system_->clone()),
-          xAD_(other.xAD_),
+          ad_(other.ad_),
           dxAD_(other.dxAD_),
-          uAD_(other.uAD_),
           A_(other.A_),
           B_(other.B_) {}
     AutoDiffLinearizer* clone() const override { return new AutoDiffLinearizer(*this); }
@@ -78,14 +66,9 @@ public:
     //! The nonlinear dynamics f(x, u, t) (one AD pass without directions).
     void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
                                    StateVectorT& dx) override {
-        for (Eigen::Index i = 0; i < x.size(); ++i)
-            xAD_(i) = AD_SCALAR(x(i));
-        for (Eigen::Index j = 0; j < u.size(); ++j)
-            uAD_(j) = AD_SCALAR(u(j));
-        system_->computeControlledDynamics(xAD_, AD_SCALAR(t), uAD_, dxAD_);
-        dx.resize(x.size());
-        for (Eigen::Index i = 0; i < x.size(); ++i)
-            dx(i) = dxAD_(i).value();
+        ad_.seedValues(x, u);
+        system_->computeControlledDynamics(ad_.x(), AD_SCALAR(t), ad_.u(), dxAD_);
+        ad_.values(dxAD_, dx);
     }
 
 private:
@@ -101,32 +84,14 @@ private:
         checkSize(u, this->controlDim(), where, "control u");
         checkFinite(x, where, "state x");
         checkFinite(u, where, "control u");
-        const Eigen::Index n = x.size(), m = u.size();
-        for (Eigen::Index i = 0; i < n; ++i) {
-            xAD_(i).value() = x(i);
-            xAD_(i).derivatives() = DerivativeT::Unit(n + m, i);
-        }
-        for (Eigen::Index j = 0; j < m; ++j) {
-            uAD_(j).value() = u(j);
-            uAD_(j).derivatives() = DerivativeT::Unit(n + m, n + j);
-        }
-        const AD_SCALAR tAD(t, DerivativeT::Zero(n + m));
-        system_->computeControlledDynamics(xAD_, tAD, uAD_, dxAD_);
-        for (Eigen::Index k = 0; k < n; ++k) {
-            const auto& d = dxAD_(k).derivatives();
-            if (d.size() == n + m) {
-                A_.row(k) = d.head(n).transpose();
-                B_.row(k) = d.tail(m).transpose();
-            } else {  // this output does not depend on x or u
-                A_.row(k).setZero();
-                B_.row(k).setZero();
-            }
-        }
+        ad_.seed(x, u);
+        system_->computeControlledDynamics(ad_.x(), ad_.constant(t), ad_.u(), dxAD_);
+        ad_.extract(dxAD_, A_, B_);
     }
 
     std::shared_ptr<ADSystemT> system_;
-    StateVector<STATE_DIM, AD_SCALAR> xAD_, dxAD_;
-    ControlVector<CONTROL_DIM, AD_SCALAR> uAD_;
+    ADJacobians<STATE_DIM, CONTROL_DIM, AD_SCALAR> ad_;
+    StateVector<STATE_DIM, AD_SCALAR> dxAD_;
     StateMatrixT A_;
     StateControlMatrixT B_;
 };

@@ -2,9 +2,9 @@
 
 #include <memory>
 
-#include "../derivatives/NumDiffStep.h"
 #include "../systems/discrete/DiscreteControlledSystem.h"
 #include "../systems/discrete/DiscreteLinearSystem.h"
+#include "FiniteDifferenceJacobians.h"
 
 namespace ct {
 namespace core {
@@ -40,38 +40,11 @@ public:
         checkSize(u, this->controlDim(), where, "control u");
         checkFinite(x, where, "state x");
         checkFinite(u, where, "control u");
-        A.resize(x.size(), x.size());
-        B.resize(x.size(), u.size());
-        if (!central_)
-            system_->propagateControlledDynamics(x, n, u, f0_);
-        xTmp_ = x;
-        uTmp_ = u;
-        for (Eigen::Index i = 0; i < x.size(); ++i) {
-            const SCALAR h = numDiffStep(x(i), central_);
-            xTmp_(i) = x(i) + h;
-            system_->propagateControlledDynamics(xTmp_, n, u, fPlus_);
-            if (central_) {
-                xTmp_(i) = x(i) - h;
-                system_->propagateControlledDynamics(xTmp_, n, u, fMinus_);
-                A.col(i) = (fPlus_ - fMinus_) / (SCALAR(2) * h);
-            } else {
-                A.col(i) = (fPlus_ - f0_) / h;
-            }
-            xTmp_(i) = x(i);
-        }
-        for (Eigen::Index j = 0; j < u.size(); ++j) {
-            const SCALAR h = numDiffStep(u(j), central_);
-            uTmp_(j) = u(j) + h;
-            system_->propagateControlledDynamics(x, n, uTmp_, fPlus_);
-            if (central_) {
-                uTmp_(j) = u(j) - h;
-                system_->propagateControlledDynamics(x, n, uTmp_, fMinus_);
-                B.col(j) = (fPlus_ - fMinus_) / (SCALAR(2) * h);
-            } else {
-                B.col(j) = (fPlus_ - f0_) / h;
-            }
-            uTmp_(j) = u(j);
-        }
+        fd_.compute(
+            [&](const StateVectorT& xx, const ControlVectorT& uu, StateVectorT& xNext) {
+                system_->propagateControlledDynamics(xx, n, uu, xNext);
+            },
+            x, u, central_, A, B);
     }
 
     //! The nonlinear map itself, so the linearizer can stand in for the system.
@@ -89,8 +62,7 @@ private:
 
     std::shared_ptr<SystemT> system_;
     bool central_;
-    StateVectorT xTmp_, f0_, fPlus_, fMinus_;
-    ControlVectorT uTmp_;
+    FiniteDifferenceJacobians<STATE_DIM, CONTROL_DIM, SCALAR> fd_;
 };
 
 }  // namespace core

@@ -2,9 +2,9 @@
 
 #include <memory>
 
-#include "../derivatives/NumDiffStep.h"
 #include "../systems/ControlledSystem.h"
 #include "../systems/LinearSystem.h"
+#include "FiniteDifferenceJacobians.h"
 
 namespace ct {
 namespace core {
@@ -79,44 +79,16 @@ private:
         checkSize(u, this->controlDim(), where, "control u");
         checkFinite(x, where, "state x");
         checkFinite(u, where, "control u");
-        if (!central_)
-            system_->computeControlledDynamics(x, t, u, f0_);
-        xTmp_ = x;
-        uTmp_ = u;
-        for (Eigen::Index i = 0; i < x.size(); ++i) {
-            const SCALAR h = numDiffStep(x(i), central_);
-            xTmp_(i) = x(i) + h;
-            system_->computeControlledDynamics(xTmp_, t, u, fPlus_);
-            if (central_) {
-                xTmp_(i) = x(i) - h;
-                system_->computeControlledDynamics(xTmp_, t, u, fMinus_);
-                A_.col(i) = (fPlus_ - fMinus_) / (SCALAR(2) * h);
-            } else {
-                A_.col(i) = (fPlus_ - f0_) / h;
-            }
-            xTmp_(i) = x(i);
-        }
-        for (Eigen::Index j = 0; j < u.size(); ++j) {
-            const SCALAR h = numDiffStep(u(j), central_);
-            uTmp_(j) = u(j) + h;
-            system_->computeControlledDynamics(x, t, uTmp_, fPlus_);
-            if (central_) {
-                uTmp_(j) = u(j) - h;
-                system_->computeControlledDynamics(x, t, uTmp_, fMinus_);
-                B_.col(j) = (fPlus_ - fMinus_) / (SCALAR(2) * h);
-            } else {
-                B_.col(j) = (fPlus_ - f0_) / h;
-            }
-            uTmp_(j) = u(j);
-        }
+        fd_.compute([&](const StateVectorT& xx, const ControlVectorT& uu,
+                        StateVectorT& dx) { system_->computeControlledDynamics(xx, t, uu, dx); },
+                    x, u, central_, A_, B_);
     }
 
     std::shared_ptr<SystemT> system_;
     bool central_;
     StateMatrixT A_;
     StateControlMatrixT B_;
-    StateVectorT xTmp_, f0_, fPlus_, fMinus_;
-    ControlVectorT uTmp_;
+    FiniteDifferenceJacobians<STATE_DIM, CONTROL_DIM, SCALAR> fd_;
 };
 
 }  // namespace core
