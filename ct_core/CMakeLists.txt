@@ -1,6 +1,9 @@
 add_library(ct_core
   src/Instantiations.cpp
-  src/TrajectoryCsvWriter.cpp)
+  src/TrajectoryCsvWriter.cpp
+  src/codegen/ExpressionGraph.cpp
+  src/codegen/ADCGScalar.cpp
+  src/codegen/GraphDerivatives.cpp)
 add_library(ct::core ALIAS ct_core)
 set_target_properties(ct_core PROPERTIES
   EXPORT_NAME core

@@ -14,6 +14,7 @@ set(CORE_TESTS
   integration/IntegratorInputTest
   integration/IntegratorDynamicSizeTest
   derivatives/DerivativesEnginesTest
+  derivatives/ExpressionGraphTest
   linearization/LinearizersTest
   sensitivity/SensitivityApproximationTest
   sensitivity/SensitivityIntegratorTest)

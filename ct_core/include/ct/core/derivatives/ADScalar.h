@@ -21,6 +21,13 @@ using ADScalar = Eigen::AutoDiffScalar<Eigen::VectorXd>;
 template <int NUM_DIRECTIONS>
 using ADScalarN = Eigen::AutoDiffScalar<Eigen::Matrix<double, NUM_DIRECTIONS, 1>>;
 
+//! The branch-free conditional c ? a : b for AD scalars (ADCGScalar records it as a select).
+template <typename DerType>
+Eigen::AutoDiffScalar<DerType> conditional(bool c, const Eigen::AutoDiffScalar<DerType>& a,
+                                           const Eigen::AutoDiffScalar<DerType>& b) {
+    return c ? a : b;
+}
+
 //! Finite checks and printing use the value part of an AD scalar (nested ones recursively).
 template <typename DerType>
 struct ScalarTraits<Eigen::AutoDiffScalar<DerType>, void> {
