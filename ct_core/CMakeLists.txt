@@ -3,7 +3,9 @@ add_library(ct_core
   src/TrajectoryCsvWriter.cpp
   src/codegen/ExpressionGraph.cpp
   src/codegen/ADCGScalar.cpp
-  src/codegen/GraphDerivatives.cpp)
+  src/codegen/GraphDerivatives.cpp
+  src/codegen/CodeEmitter.cpp
+  src/codegen/JitCompiler.cpp)
 add_library(ct::core ALIAS ct_core)
 set_target_properties(ct_core PROPERTIES
   EXPORT_NAME core
@@ -14,7 +16,7 @@ target_compile_features(ct_core PUBLIC cxx_std_17)
 target_include_directories(ct_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ct_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
+target_link_libraries(ct_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 ct_set_warnings(ct_core)
 
 install(TARGETS ct_core EXPORT ctTargets

@@ -15,6 +15,7 @@ set(CORE_TESTS
   integration/IntegratorDynamicSizeTest
   derivatives/DerivativesEnginesTest
   derivatives/ExpressionGraphTest
+  derivatives/DerivativesCodegenTest
   linearization/LinearizersTest
   sensitivity/SensitivityApproximationTest
   sensitivity/SensitivityIntegratorTest)

@@ -135,3 +135,27 @@ TEST(DiscreteLinearizers, NumericalAndADMatchTheAnalyticMap) {
     ad.propagateControlledDynamics(x, 0, u, next);
     EXPECT_LT((next - nextRef).norm(), 1e-15);
 }
+
+TEST(ADCodegenLinearizer, InterpretedAndCompiledMatchTheAnalyticJacobians) {
+    Eigen::Matrix3d A;
+    Eigen::Matrix<double, 3, 2> B;
+    analytic(kX, kU, A, B);
+    ADCodegenLinearizer<3, 2> lin(std::make_shared<TestPlant<ADCGScalar>>());
+    EXPECT_LT((lin.getDerivativeState(kX, kU) - A).cwiseAbs().maxCoeff(), 1e-14);
+    codegen::JitSettings settings;
+    settings.cacheDir = ::testing::TempDir() + "ct-jit-cache-test";
+    lin.compileJIT("ct_test_plant_linearizer", settings);
+    ASSERT_TRUE(lin.isCompiled());
+    Eigen::Matrix3d Aout;
+    Eigen::Matrix<double, 3, 2> Bout;
+    lin.getDerivatives(Aout, Bout, kX, kU, 0.0);
+    EXPECT_LT((Aout - A).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LT((Bout - B).cwiseAbs().maxCoeff(), 1e-14);
+    Eigen::Vector3d dx, dxRef;
+    TestPlant<double>().computeControlledDynamics(kX, 0.0, kU, dxRef);
+    lin.computeControlledDynamics(kX, 0.0, kU, dx);
+    EXPECT_LT((dx - dxRef).norm(), 1e-15);
+    std::unique_ptr<ADCodegenLinearizer<3, 2>> copy(lin.clone());
+    EXPECT_TRUE(copy->isCompiled());
+    EXPECT_EQ(copy->getDerivativeControl(kX, kU), lin.getDerivativeControl(kX, kU));
+}
