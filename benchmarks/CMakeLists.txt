@@ -10,3 +10,4 @@ function(ct_add_benchmark name source)
 endfunction()
 
 ct_add_benchmark(bench_integrators core/IntegratorBenchmark.cpp LIBS ct::core)
+ct_add_benchmark(bench_derivatives core/DerivativesBenchmark.cpp LIBS ct::core)

@@ -28,7 +28,12 @@ public:
     using typename Base::OutVectorT;
 
     using AD1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, IN_DIM, 1>>;
-    using AD2 = Eigen::AutoDiffScalar<Eigen::Matrix<AD1, IN_DIM, 1>>;
+    // Nested (second-order) scalars hold n^2 values each: past 12 inputs they go to the heap,
+    // or the fixed-size vectors of them would not fit on the stack.
+    static constexpr int HESSIAN_DIM =
+        (IN_DIM != Eigen::Dynamic && IN_DIM <= 12) ? IN_DIM : int(Eigen::Dynamic);
+    using AD1H = Eigen::AutoDiffScalar<Eigen::Matrix<double, HESSIAN_DIM, 1>>;
+    using AD2 = Eigen::AutoDiffScalar<Eigen::Matrix<AD1H, HESSIAN_DIM, 1>>;
     template <typename T>
     using In = Eigen::Matrix<T, IN_DIM, 1>;
     template <typename T>
@@ -67,11 +72,11 @@ protected:
         const Eigen::Index n = x.size();
         for (Eigen::Index i = 0; i < n; ++i) {
             // Inner directions give the gradient, outer ones differentiate it again.
-            x2_(i).value() = AD1(x(i), Eigen::Matrix<double, IN_DIM, 1>::Unit(n, i));
+            x2_(i).value() = AD1H(x(i), Eigen::Matrix<double, HESSIAN_DIM, 1>::Unit(n, i));
             x2_(i).derivatives().resize(n);
             for (Eigen::Index j = 0; j < n; ++j)
                 x2_(i).derivatives()(j) =
-                    AD1(i == j ? 1.0 : 0.0, Eigen::Matrix<double, IN_DIM, 1>::Zero(n));
+                    AD1H(i == j ? 1.0 : 0.0, Eigen::Matrix<double, HESSIAN_DIM, 1>::Zero(n));
         }
         f2_(x2_, y2_);
         H.setZero(n, n);
