@@ -21,6 +21,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(ctWarnings)
 include(ctDependencies)
+include(ctCodegen)
 
 set(CT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/ct")
 set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")

@@ -11,6 +11,7 @@ write_basic_package_version_file(
   VERSION ${PROJECT_VERSION}
   COMPATIBILITY SameMinorVersion)
 install(FILES
+  ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ctCodegen.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/ctConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/ctConfigVersion.cmake
   DESTINATION ${CT_INSTALL_CMAKEDIR})

@@ -25,3 +25,9 @@ foreach(test ${CORE_TESTS})
 endforeach()
 
 ct_add_test(core_ControlSimulatorTest simulation/ControlSimulatorTest.cpp LABELS tsan LIBS ct::core)
+
+# Ahead-of-time derivative code, generated while building (ct_generate_code).
+add_executable(ct_test_aot_generator derivatives/aot/Generator.cpp)
+target_link_libraries(ct_test_aot_generator PRIVATE ct::core)
+ct_add_test(core_AotCodegenTest derivatives/aot/AotCodegenTest.cpp LIBS ct::core)
+ct_generate_code(core_AotCodegenTest GENERATOR ct_test_aot_generator NAME ct_aot_test)

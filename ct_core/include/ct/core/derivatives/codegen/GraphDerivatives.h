@@ -8,8 +8,8 @@ namespace ct {
 namespace core {
 namespace codegen {
 
-//! How buildJacobian sweeps the graph: Auto takes reverse mode when there are fewer outputs than
-//! inputs (one sweep per output), forward mode otherwise (one sweep per input).
+//! How buildJacobian sweeps the graph: forward (one sweep per input), reverse (one per output),
+//! or Auto, which tries both and keeps the one that adds fewer nodes.
 enum class DifferentiationMode { Auto, Forward, Reverse };
 
 /**
