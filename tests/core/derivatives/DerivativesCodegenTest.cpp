@@ -119,6 +119,37 @@ TEST(DerivativesCodegen, CorruptCachedLibraryIsRebuilt) {
     EXPECT_LT((again.jacobian(kX) - ad.jacobian(kX)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(DerivativesCodegen, CachedLibraryWithAnotherHashIsRebuilt) {
+    const JitSettings settings = testSettings();
+    auto other = [](const auto& x, auto& y) {
+        for (int k = 0; k < 4; ++k)
+            y(k) = x(k) * x(k + 1);
+    };
+    std::string libA, libB;
+    {
+        DerivativesCodegen<6, 4> a(Rotations{});
+        DerivativesCodegen<6, 4> b(other);
+        a.compileJIT("ct_test_mismatch_a", settings);
+        b.compileJIT("ct_test_mismatch_b", settings);
+        libA = settings.cacheDir + "/ct_test_mismatch_a-" +
+               JitCompiler::hashOf(a.source("ct_test_mismatch_a"), settings) + ".so";
+        libB = settings.cacheDir + "/ct_test_mismatch_b-" +
+               JitCompiler::hashOf(b.source("ct_test_mismatch_b"), settings) + ".so";
+    }
+    // A valid library that records another source hash, under A's name.
+    {
+        std::ifstream in(libB, std::ios::binary);
+        std::ofstream out(libA, std::ios::binary | std::ios::trunc);
+        out << in.rdbuf();
+    }
+    const std::size_t before = JitCompiler::compilerInvocations();
+    DerivativesCodegen<6, 4> a(Rotations{});
+    a.compileJIT("ct_test_mismatch_a", settings);
+    EXPECT_EQ(JitCompiler::compilerInvocations(), before + 1);
+    DerivativesAD<6, 4> ad(Rotations{});
+    EXPECT_LT((a.jacobian(kX) - ad.jacobian(kX)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(DerivativesCodegen, CompilerAndCacheErrorsSayWhichAndWhere) {
     auto f = [](const auto& x, auto& y) { y(0) = x(0) * x(0) * 7.0; };
     auto messageOf = [&](const JitSettings& s, const char* name) -> std::string {

@@ -54,6 +54,11 @@ public:
     }
     bool isCompiled() const { return derivatives_->isCompiled(); }
     std::string source(const std::string& name) const { return derivatives_->source(name); }
+    //! Writes `<outDir>/<name>.h/.c` for a project to compile in (see DerivativesCodegen); the
+    //! input is z = [x; u; t] and the Jacobian's columns are in that order.
+    void generateCode(const std::string& name, const std::string& outDir) const {
+        derivatives_->generateCode(name, outDir);
+    }
 
     const StateMatrixT& getDerivativeState(const StateVectorT& x, const ControlVectorT& u,
                                            const time_t t = time_t(0)) override {
