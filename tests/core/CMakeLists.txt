@@ -16,6 +16,7 @@ set(CORE_TESTS
   derivatives/DerivativesEnginesTest
   derivatives/ExpressionGraphTest
   derivatives/DerivativesCodegenTest
+  derivatives/ReferenceFunctionsTest
   linearization/LinearizersTest
   sensitivity/SensitivityApproximationTest
   sensitivity/SensitivityIntegratorTest)
