@@ -159,3 +159,43 @@ TEST(ADCodegenLinearizer, InterpretedAndCompiledMatchTheAnalyticJacobians) {
     EXPECT_TRUE(copy->isCompiled());
     EXPECT_EQ(copy->getDerivativeControl(kX, kU), lin.getDerivativeControl(kX, kU));
 }
+
+TEST(DiscreteLinearizers, GeneratedCodeMatchesAD) {
+    const Eigen::Vector2d x(0.5, -0.2);
+    const Eigen::Matrix<double, 1, 1> u = Eigen::Matrix<double, 1, 1>::Constant(0.8);
+    DiscreteSystemLinearizerAD<2, 1> ad(std::make_shared<TestMap<ADScalar>>());
+    DiscreteSystemLinearizerADCG<2, 1> cg(std::make_shared<TestMap<ADCGScalar>>());
+    codegen::JitSettings settings;
+    settings.cacheDir = ::testing::TempDir() + "ct-jit-cache-test";
+    cg.compileJIT("ct_test_discrete_map", settings);
+    Eigen::Matrix2d Aa, Ac;
+    Eigen::Vector2d Ba, Bc;
+    ad.getAandB(x, u, 2, Aa, Ba);
+    cg.getAandB(x, u, 2, Ac, Bc);
+    EXPECT_LT((Ac - Aa).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((Bc - Ba).cwiseAbs().maxCoeff(), 1e-15);
+    Eigen::Vector2d next, nextRef;
+    TestMap<double>().propagateControlledDynamics(x, 0, u, nextRef);
+    cg.propagateControlledDynamics(x, 0, u, next);
+    EXPECT_LT((next - nextRef).norm(), 1e-15);
+}
+
+namespace {
+// A map that depends on the stage index, which one generated function cannot follow.
+template <typename S>
+class StageDependentMap : public DiscreteControlledSystem<1, 1, S> {
+public:
+    StageDependentMap* clone() const override { return new StageDependentMap(*this); }
+    void propagateControlledDynamics(const StateVector<1, S>& x, const int n,
+                                     const ControlVector<1, S>& u,
+                                     StateVector<1, S>& xNext) override {
+        xNext(0) = x(0) * double(n + 1) + u(0);
+    }
+};
+}  // namespace
+
+TEST(DiscreteLinearizers, GeneratedCodeRefusesStageDependentMaps) {
+    EXPECT_THROW(
+        (DiscreteSystemLinearizerADCG<1, 1>(std::make_shared<StageDependentMap<ADCGScalar>>())),
+        ct::Error);
+}

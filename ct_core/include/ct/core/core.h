@@ -57,6 +57,7 @@
 #include "linearization/AutoDiffLinearizer.h"
 #include "linearization/DiscreteSystemLinearizer.h"
 #include "linearization/DiscreteSystemLinearizerAD.h"
+#include "linearization/DiscreteSystemLinearizerADCG.h"
 #include "linearization/SystemLinearizer.h"
 #include "sensitivity/SensitivityApproximation.h"
 #include "sensitivity/SensitivityIntegrator.h"
