@@ -5,8 +5,8 @@
 
 #include "../derivatives/DerivativesCodegen.h"
 #include "../systems/ControlledSystem.h"
-#include "../systems/LinearSystem.h"
 #include "../types/Dimensions.h"
+#include "LinearizerBase.h"
 
 namespace ct {
 namespace core {
@@ -22,9 +22,9 @@ namespace core {
  * lin.compileJIT("pendulum");`
  */
 template <int STATE_DIM, int CONTROL_DIM>
-class ADCodegenLinearizer : public LinearSystem<STATE_DIM, CONTROL_DIM, double> {
+class ADCodegenLinearizer : public LinearizerBase<STATE_DIM, CONTROL_DIM, double> {
 public:
-    using Base = LinearSystem<STATE_DIM, CONTROL_DIM, double>;
+    using Base = LinearizerBase<STATE_DIM, CONTROL_DIM, double>;
     using typename Base::ControlVectorT;
     using typename Base::StateControlMatrixT;
     using typename Base::StateMatrixT;
@@ -37,7 +37,7 @@ public:
     explicit ADCodegenLinearizer(
         const std::shared_ptr<TracedSystemT>& system,
         codegen::DifferentiationMode mode = codegen::DifferentiationMode::Auto)
-        : Base(nonNull(system).stateDim(), nonNull(system).controlDim()),
+        : Base(nonNull(system).stateDim(), nonNull(system).controlDim(), "ADCodegenLinearizer"),
           derivatives_(std::make_shared<DerivativesT>(
               makeFunction(std::shared_ptr<TracedSystemT>(system->clone())),
               system->stateDim() + system->controlDim() + 1, system->stateDim(), mode, false)) {
@@ -60,22 +60,6 @@ public:
         derivatives_->generateCode(name, outDir);
     }
 
-    const StateMatrixT& getDerivativeState(const StateVectorT& x, const ControlVectorT& u,
-                                           const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        return A_;
-    }
-    const StateControlMatrixT& getDerivativeControl(const StateVectorT& x, const ControlVectorT& u,
-                                                    const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        return B_;
-    }
-    void getDerivatives(StateMatrixT& A, StateControlMatrixT& B, const StateVectorT& x,
-                        const ControlVectorT& u, const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        A = A_;
-        B = B_;
-    }
     //! The nonlinear dynamics f(x, u, t), from the same generated code.
     void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
                                    StateVectorT& dx) override {
@@ -111,18 +95,15 @@ private:
         z_(n + m) = t;
     }
 
-    void linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) {
+    void linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) override {
         pack(x, u, t);
         const auto& J = derivatives_->jacobian(z_);
-        const Eigen::Index n = x.size(), m = u.size();
-        A_ = J.leftCols(n);
-        B_ = J.middleCols(n, m);
+        this->A_ = J.leftCols(x.size());
+        this->B_ = J.middleCols(x.size(), u.size());
     }
 
     std::shared_ptr<DerivativesT> derivatives_;
     typename DerivativesT::InVectorT z_;
-    StateMatrixT A_;
-    StateControlMatrixT B_;
 };
 
 }  // namespace core

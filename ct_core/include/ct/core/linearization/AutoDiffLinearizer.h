@@ -4,8 +4,8 @@
 
 #include "../derivatives/ADScalar.h"
 #include "../systems/ControlledSystem.h"
-#include "../systems/LinearSystem.h"
 #include "ADJacobians.h"
+#include "LinearizerBase.h"
 
 namespace ct {
 namespace core {
@@ -20,9 +20,9 @@ namespace core {
  * lin.getDerivativeState(x, u);`
  */
 template <int STATE_DIM, int CONTROL_DIM, typename AD_SCALAR = ADScalar>
-class AutoDiffLinearizer : public LinearSystem<STATE_DIM, CONTROL_DIM, double> {
+class AutoDiffLinearizer : public LinearizerBase<STATE_DIM, CONTROL_DIM, double> {
 public:
-    using Base = LinearSystem<STATE_DIM, CONTROL_DIM, double>;
+    using Base = LinearizerBase<STATE_DIM, CONTROL_DIM, double>;
     using typename Base::ControlVectorT;
     using typename Base::StateControlMatrixT;
     using typename Base::StateMatrixT;
@@ -31,37 +31,12 @@ public:
     using ADSystemT = ControlledSystem<STATE_DIM, CONTROL_DIM, AD_SCALAR>;
 
     explicit AutoDiffLinearizer(const std::shared_ptr<ADSystemT>& system)
-        : Base(nonNull(system).stateDim(), nonNull(system).controlDim()),
+        : Base(nonNull(system).stateDim(), nonNull(system).controlDim(), "AutoDiffLinearizer"),
           system_(system->clone()),
-          ad_(this->stateDim(), this->controlDim(), "AutoDiffLinearizer") {
-        A_.setZero(this->stateDim(), this->stateDim());
-        B_.setZero(this->stateDim(), this->controlDim());
-    }
+          ad_(this->stateDim(), this->controlDim(), "AutoDiffLinearizer") {}
     AutoDiffLinearizer(const AutoDiffLinearizer& other)
-        : Base(other),
-          system_(other.system_->clone()),
-          ad_(other.ad_),
-          dxAD_(other.dxAD_),
-          A_(other.A_),
-          B_(other.B_) {}
+        : Base(other), system_(other.system_->clone()), ad_(other.ad_), dxAD_(other.dxAD_) {}
     AutoDiffLinearizer* clone() const override { return new AutoDiffLinearizer(*this); }
-
-    const StateMatrixT& getDerivativeState(const StateVectorT& x, const ControlVectorT& u,
-                                           const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        return A_;
-    }
-    const StateControlMatrixT& getDerivativeControl(const StateVectorT& x, const ControlVectorT& u,
-                                                    const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        return B_;
-    }
-    void getDerivatives(StateMatrixT& A, StateControlMatrixT& B, const StateVectorT& x,
-                        const ControlVectorT& u, const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        A = A_;
-        B = B_;
-    }
 
     //! The nonlinear dynamics f(x, u, t) (one AD pass without directions).
     void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
@@ -78,22 +53,15 @@ private:
         return *system;
     }
 
-    void linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) {
-        const char* where = "AutoDiffLinearizer";
-        checkSize(x, this->stateDim(), where, "state x");
-        checkSize(u, this->controlDim(), where, "control u");
-        checkFinite(x, where, "state x");
-        checkFinite(u, where, "control u");
+    void linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) override {
         ad_.seed(x, u);
         system_->computeControlledDynamics(ad_.x(), ad_.constant(t), ad_.u(), dxAD_);
-        ad_.extract(dxAD_, A_, B_);
+        ad_.extract(dxAD_, this->A_, this->B_);
     }
 
     std::shared_ptr<ADSystemT> system_;
     ADJacobians<STATE_DIM, CONTROL_DIM, AD_SCALAR> ad_;
     StateVector<STATE_DIM, AD_SCALAR> dxAD_;
-    StateMatrixT A_;
-    StateControlMatrixT B_;
 };
 
 }  // namespace core

@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "../systems/ControlledSystem.h"
-#include "../systems/LinearSystem.h"
 #include "FiniteDifferenceJacobians.h"
+#include "LinearizerBase.h"
 
 namespace ct {
 namespace core {
@@ -18,9 +18,9 @@ namespace core {
  * lin.getDerivativeState(x, u);`
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
-class SystemLinearizer : public LinearSystem<STATE_DIM, CONTROL_DIM, SCALAR> {
+class SystemLinearizer : public LinearizerBase<STATE_DIM, CONTROL_DIM, SCALAR> {
 public:
-    using Base = LinearSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
+    using Base = LinearizerBase<STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::ControlVectorT;
     using typename Base::StateControlMatrixT;
     using typename Base::StateMatrixT;
@@ -29,36 +29,12 @@ public:
     using SystemT = ControlledSystem<STATE_DIM, CONTROL_DIM, SCALAR>;
 
     explicit SystemLinearizer(const std::shared_ptr<SystemT>& system, bool central = false)
-        : Base(nonNull(system).stateDim(), nonNull(system).controlDim()),
+        : Base(nonNull(system).stateDim(), nonNull(system).controlDim(), "SystemLinearizer"),
           system_(system->clone()),
-          central_(central) {
-        A_.setZero(this->stateDim(), this->stateDim());
-        B_.setZero(this->stateDim(), this->controlDim());
-    }
+          central_(central) {}
     SystemLinearizer(const SystemLinearizer& other)
-        : Base(other),
-          system_(other.system_->clone()),
-          central_(other.central_),
-          A_(other.A_),
-          B_(other.B_) {}
+        : Base(other), system_(other.system_->clone()), central_(other.central_) {}
     SystemLinearizer* clone() const override { return new SystemLinearizer(*this); }
-
-    const StateMatrixT& getDerivativeState(const StateVectorT& x, const ControlVectorT& u,
-                                           const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        return A_;
-    }
-    const StateControlMatrixT& getDerivativeControl(const StateVectorT& x, const ControlVectorT& u,
-                                                    const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        return B_;
-    }
-    void getDerivatives(StateMatrixT& A, StateControlMatrixT& B, const StateVectorT& x,
-                        const ControlVectorT& u, const time_t t = time_t(0)) override {
-        linearize(x, u, t);
-        A = A_;
-        B = B_;
-    }
 
     //! The nonlinear dynamics f(x, u, t) of the wrapped system.
     void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
@@ -73,21 +49,14 @@ private:
         return *system;
     }
 
-    void linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) {
-        const char* where = "SystemLinearizer";
-        checkSize(x, this->stateDim(), where, "state x");
-        checkSize(u, this->controlDim(), where, "control u");
-        checkFinite(x, where, "state x");
-        checkFinite(u, where, "control u");
+    void linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) override {
         fd_.compute([&](const StateVectorT& xx, const ControlVectorT& uu,
                         StateVectorT& dx) { system_->computeControlledDynamics(xx, t, uu, dx); },
-                    x, u, central_, A_, B_);
+                    x, u, central_, this->A_, this->B_);
     }
 
     std::shared_ptr<SystemT> system_;
     bool central_;
-    StateMatrixT A_;
-    StateControlMatrixT B_;
     FiniteDifferenceJacobians<STATE_DIM, CONTROL_DIM, SCALAR> fd_;
 };
 
