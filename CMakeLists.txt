@@ -28,11 +28,12 @@ set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 add_subdirectory(ct_core)
+add_subdirectory(ct_optcon)
 
 # ct::ct is the umbrella target: it links every module built so far.
 add_library(ct_all INTERFACE)
 set_target_properties(ct_all PROPERTIES EXPORT_NAME ct)
-target_link_libraries(ct_all INTERFACE ct_core)
+target_link_libraries(ct_all INTERFACE ct_core ct_optcon)
 add_library(ct::ct ALIAS ct_all)
 install(TARGETS ct_all EXPORT ctTargets)
 

@@ -19,6 +19,7 @@ function(ct_add_test name source)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(optcon)
 
 # The installed package works for a separate project: install into a fresh prefix, then configure,
 # build and run tests/downstream against it.

@@ -1,0 +1,123 @@
+#pragma once
+
+#include "../../common/MatrixChecks.h"
+#include "../TermBase.h"
+
+namespace ct {
+namespace optcon {
+
+/**
+ * @brief The quadratic term l = (x - x_ref)' Q (x - x_ref) + (u - u_ref)' R (u - u_ref), with no
+ * factor 1/2 (the original toolbox's convention); Q and R symmetric positive semi-definite.
+ *
+ * The references are parameters of the traced value: setReference needs no recompilation.
+ * Usage: `auto term = std::make_shared<TermQuadratic<2, 1>>(Q, R, x_ref, u_ref);`
+ */
+template <int STATE_DIM, int CONTROL_DIM>
+class TermQuadratic : public TermBase<STATE_DIM, CONTROL_DIM> {
+public:
+    using Base = TermBase<STATE_DIM, CONTROL_DIM>;
+    using typename Base::ApproximationT;
+    using typename Base::ControlVectorT;
+    using typename Base::StateVectorT;
+    using typename Base::TracedControl;
+    using typename Base::TracedState;
+    using typename Base::TracedVector;
+    using StateMatrixT = Eigen::Matrix<double, STATE_DIM, STATE_DIM>;
+    using ControlMatrixT = Eigen::Matrix<double, CONTROL_DIM, CONTROL_DIM>;
+
+    TermQuadratic(const StateMatrixT& Q, const ControlMatrixT& R,
+                  const std::string& name = "quadratic")
+        : TermQuadratic(Q, R, StateVectorT::Zero(Q.rows()), ControlVectorT::Zero(R.rows()), name) {}
+    TermQuadratic(const StateMatrixT& Q, const ControlMatrixT& R, const StateVectorT& x_ref,
+                  const ControlVectorT& u_ref, const std::string& name = "quadratic")
+        : Base(static_cast<int>(Q.rows()), static_cast<int>(R.rows()), name), Q_(Q), R_(R) {
+        checkWeight(Q, 0.0, "TermQuadratic '" + name + "'", "Q");
+        checkWeight(R, 0.0, "TermQuadratic '" + name + "'", "R");
+        setReference(x_ref, u_ref);
+    }
+    TermQuadratic* clone() const override { return new TermQuadratic(*this); }
+
+    void setReference(const StateVectorT& x_ref, const ControlVectorT& u_ref) {
+        const std::string where = "TermQuadratic '" + this->name_ + "'::setReference";
+        core::checkSize(x_ref, this->stateDim_, where.c_str(), "x_ref");
+        core::checkSize(u_ref, this->controlDim_, where.c_str(), "u_ref");
+        core::checkFinite(x_ref, where.c_str(), "x_ref");
+        core::checkFinite(u_ref, where.c_str(), "u_ref");
+        x_ref_ = x_ref;
+        u_ref_ = u_ref;
+    }
+    const StateMatrixT& Q() const { return Q_; }
+    const ControlMatrixT& R() const { return R_; }
+
+    double evaluateLocal(const StateVectorT& x, const ControlVectorT& u, double t) override {
+        reference(t);
+        return value<double>(x, u, xr_, ur_);
+    }
+    void addQuadraticApproximation(const StateVectorT& x, const ControlVectorT& u, double t,
+                                   double weight, ApproximationT& a) override {
+        reference(t);
+        dx_ = x - xr_;
+        du_ = u - ur_;
+        a.value += weight * (dx_.dot(Q_ * dx_) + du_.dot(R_ * du_));
+        a.lx.noalias() += (2.0 * weight) * (Q_ * dx_);
+        a.lu.noalias() += (2.0 * weight) * (R_ * du_);
+        a.lxx += (2.0 * weight) * Q_;
+        a.luu += (2.0 * weight) * R_;
+    }
+    bool hasAnalyticDerivatives() const override { return true; }
+
+    int parameterDim() const override { return this->stateDim_ + this->controlDim_; }
+    void parameters(double t, double* p) const override {
+        StateVectorT xr(this->stateDim_);
+        ControlVectorT ur(this->controlDim_);
+        referenceAt(t, xr, ur);
+        for (int i = 0; i < this->stateDim_; ++i)
+            p[i] = xr(i);
+        for (int i = 0; i < this->controlDim_; ++i)
+            p[this->stateDim_ + i] = ur(i);
+    }
+    core::ADCGScalar evaluateTraced(const TracedState& x, const TracedControl& u,
+                                    const TracedVector& p) const override {
+        const TracedState xr = p.head(this->stateDim_);
+        const TracedControl ur = p.segment(this->stateDim_, this->controlDim_);
+        return value<core::ADCGScalar>(x, u, xr, ur);
+    }
+    bool isTraceable() const override { return true; }
+
+protected:
+    //! The reference at time t; TermQuadTracking makes it time-varying.
+    virtual void referenceAt(double /*t*/, StateVectorT& xr, ControlVectorT& ur) const {
+        xr = x_ref_;
+        ur = u_ref_;
+    }
+
+private:
+    void reference(double t) { referenceAt(t, xr_, ur_); }
+    template <typename T>
+    T value(const Eigen::Matrix<T, STATE_DIM, 1>& x, const Eigen::Matrix<T, CONTROL_DIM, 1>& u,
+            const Eigen::Matrix<T, STATE_DIM, 1>& xr,
+            const Eigen::Matrix<T, CONTROL_DIM, 1>& ur) const {
+        const Eigen::Matrix<T, STATE_DIM, 1> dx = x - xr;
+        const Eigen::Matrix<T, CONTROL_DIM, 1> du = u - ur;
+        T sum(0.0);
+        // Explicit loops skip zero weights, so the traced graph has only the real terms.
+        for (int i = 0; i < this->stateDim_; ++i)
+            for (int j = 0; j < this->stateDim_; ++j)
+                if (Q_(i, j) != 0.0)
+                    sum += dx(i) * T(Q_(i, j)) * dx(j);
+        for (int i = 0; i < this->controlDim_; ++i)
+            for (int j = 0; j < this->controlDim_; ++j)
+                if (R_(i, j) != 0.0)
+                    sum += du(i) * T(R_(i, j)) * du(j);
+        return sum;
+    }
+
+    StateMatrixT Q_;
+    ControlMatrixT R_;
+    StateVectorT x_ref_, xr_, dx_;
+    ControlVectorT u_ref_, ur_, du_;
+};
+
+}  // namespace optcon
+}  // namespace ct

@@ -1,0 +1,172 @@
+#pragma once
+
+#include <sstream>
+
+namespace ct {
+namespace optcon {
+
+template <int N, int M>
+GNRiccatiSolver<N, M>::GNRiccatiSolver(const RiccatiRegularization& settings) {
+    setRegularization(settings);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::setRegularization(const RiccatiRegularization& settings) {
+    if (!(settings.epsilon >= 0.0) || !std::isfinite(settings.epsilon))
+        throw ct::Error(
+            "GNRiccatiSolver: the regularisation epsilon must be finite and >= 0, got " +
+            std::to_string(settings.epsilon));
+    settings_ = settings;
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::allocateWorkspace() {
+    const auto& p = *this->problem_;
+    const int n = p.stateDim(), m = p.controlDim();
+    const std::size_t K = static_cast<std::size_t>(p.getNumberOfStages());
+    S_.assign(K + 1, StateMatrixT::Zero(n, n));
+    sv_.assign(K + 1, StateVectorT::Zero(n));
+    SA_.setZero(n, n);
+    SB_.setZero(n, m);
+    Sb_.setZero(n);
+    H_.setZero(m, m);
+    Hreg_.setZero(m, m);
+    G_.setZero(m, n);
+    HL_.setZero(m, n);
+    g_.setZero(m);
+    Hl_.setZero(m);
+    // Factorising once here sizes the decompositions' storage, so solve() allocates nothing.
+    Hreg_.setIdentity(m, m);
+    llt_.compute(Hreg_);
+    eig_.compute(Hreg_);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::regularize(int k) {
+    const Eigen::Index m = H_.rows();
+    if (settings_.fixedHessianCorrection) {
+        Hreg_ = H_;
+        if (settings_.epsilon > 0.0)
+            Hreg_.diagonal().array() += settings_.epsilon;
+        if (settings_.recordSmallestEigenvalue) {
+            eig_.compute(H_, Eigen::EigenvaluesOnly);
+            this->smallestEigenvalue_ =
+                std::min(this->smallestEigenvalue_, eig_.eigenvalues().minCoeff());
+        }
+    } else {
+        eig_.compute(H_);
+        const auto& lambda = eig_.eigenvalues();
+        this->smallestEigenvalue_ = std::min(this->smallestEigenvalue_, lambda.minCoeff());
+        const auto& V = eig_.eigenvectors();
+        Hreg_.setZero();
+        for (Eigen::Index i = 0; i < m; ++i) {
+            const double l = std::max(lambda(i), settings_.epsilon);
+            Hreg_.noalias() += l * V.col(i) * V.col(i).transpose();
+        }
+    }
+    llt_.compute(Hreg_);
+    if (llt_.info() != Eigen::Success) {
+        std::ostringstream os;
+        os << "GNRiccatiSolver: the control Hessian R + B'SB at stage " << k
+           << " is not positive definite; raise the regularisation epsilon (now "
+           << settings_.epsilon << ") or make R positive definite";
+        throw ct::Error(os.str());
+    }
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::solve() {
+    if (!this->problem_)
+        throw ct::Error("GNRiccatiSolver::solve: no problem set (call setProblem)");
+    const auto& p = *this->problem_;
+    if (p.isConstrained())
+        throw ct::Error(
+            "GNRiccatiSolver::solve: the LQ problem has constraints; the Riccati solver handles "
+            "unconstrained problems only");
+    const int K = p.getNumberOfStages();
+    if (static_cast<int>(S_.size()) != K + 1 || S_[0].rows() != p.stateDim() ||
+        (K > 0 && this->lv_[0].size() != p.controlDim()))
+        throw ct::Error(
+            "GNRiccatiSolver::solve: the problem changed size since setProblem; call setProblem "
+            "again");
+    this->smallestEigenvalue_ = std::numeric_limits<double>::infinity();
+    predictedChange_ = 0.0;
+
+    S_[K] = p.Q_[K];
+    sv_[K] = p.qv_[K];
+    for (int k = K - 1; k >= 0; --k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        const auto& A = p.A_[i];
+        const auto& B = p.B_[i];
+        const auto& Snext = S_[i + 1];
+        auto& L = this->L_[i];
+        auto& lv = this->lv_[i];
+
+        SA_.noalias() = Snext * A;
+        SB_.noalias() = Snext * B;
+        Sb_ = sv_[i + 1];
+        Sb_.noalias() += Snext * p.b_[i];
+        H_ = p.R_[i];
+        H_.noalias() += B.transpose() * SB_;
+        G_ = p.P_[i];
+        G_.noalias() += B.transpose() * SA_;
+        g_ = p.rv_[i];
+        g_.noalias() += B.transpose() * Sb_;
+
+        regularize(k);
+        L = G_;
+        llt_.solveInPlace(L);
+        L = -L;
+        lv = g_;
+        llt_.solveInPlace(lv);
+        lv = -lv;
+
+        auto& S = S_[i];
+        S = p.Q_[i];
+        S.noalias() += A.transpose() * SA_;
+        HL_.noalias() = H_ * L;
+        S.noalias() += L.transpose() * HL_;
+        S.noalias() += L.transpose() * G_;
+        S.noalias() += G_.transpose() * L;
+        for (Eigen::Index r = 0; r < S.rows(); ++r)
+            for (Eigen::Index c = 0; c < r; ++c) {
+                const double v = 0.5 * (S(r, c) + S(c, r));
+                S(r, c) = v;
+                S(c, r) = v;
+            }
+
+        Hl_.noalias() = H_ * lv;
+        auto& s = sv_[i];
+        s = p.qv_[i];
+        s.noalias() += A.transpose() * Sb_;
+        s.noalias() += G_.transpose() * lv;
+        g_ += Hl_;
+        s.noalias() += L.transpose() * g_;
+        // g_ now holds g + H lv: the model change is lv'(g + H lv / 2).
+        predictedChange_ += lv.dot(g_) - 0.5 * lv.dot(Hl_);
+    }
+    if (K == 0)
+        this->smallestEigenvalue_ = 0.0;
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::computeStatesAndControls() {
+    if (!this->problem_)
+        throw ct::Error("GNRiccatiSolver::computeStatesAndControls: no problem set");
+    const auto& p = *this->problem_;
+    const int K = p.getNumberOfStages();
+    this->x_sol_[0] = p.dx0_;
+    for (int k = 0; k < K; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        auto& du = this->u_sol_[i];
+        du = this->lv_[i];
+        du.noalias() += this->L_[i] * this->x_sol_[i];
+        auto& dxNext = this->x_sol_[i + 1];
+        dxNext = p.b_[i];
+        dxNext.noalias() += p.A_[i] * this->x_sol_[i];
+        dxNext.noalias() += p.B_[i] * du;
+    }
+}
+
+}  // namespace optcon
+}  // namespace ct

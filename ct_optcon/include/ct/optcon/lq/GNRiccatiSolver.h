@@ -1,0 +1,87 @@
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "LQOCSolver.h"
+
+namespace ct {
+namespace optcon {
+
+//! How GNRiccatiSolver keeps the control Hessian H = R + B'SB positive definite.
+struct RiccatiRegularization {
+    //! true: H + epsilon I (a fixed shift); false: eigenvalues of H below epsilon raised to it.
+    bool fixedHessianCorrection = true;
+    double epsilon = 0.0;  //!< shift or eigenvalue floor
+    bool recordSmallestEigenvalue = false;
+};
+
+/**
+ * @brief The Riccati recursion for an unconstrained LQOCProblem, O(K) in the horizon.
+ *
+ * Backward: S_K = Q_K, s_K = q_K; for k = K-1..0 with H = R + B'SB, G = P + B'SA,
+ * g = r + B'(s + Sb): L = -H^-1 G, lv = -H^-1 g, S = Q + A'SA + L'HL + L'G + G'L,
+ * s = q + A'(s + Sb) + G'lv + L'(g + H lv). Forward: du = lv + L dx, dx' = A dx + B du + b.
+ * H is regularised as set in RiccatiRegularization. After setProblem, solve() and
+ * computeStatesAndControls() allocate nothing. Constrained problems are rejected.
+ * Usage: `GNRiccatiSolver<2, 1> s; s.setProblem(lq); s.solve(); s.computeStatesAndControls();`
+ */
+template <int STATE_DIM, int CONTROL_DIM>
+class GNRiccatiSolver : public LQOCSolver<STATE_DIM, CONTROL_DIM> {
+public:
+    using Base = LQOCSolver<STATE_DIM, CONTROL_DIM>;
+    using typename Base::ControlVectorT;
+    using typename Base::FeedbackMatrixT;
+    using typename Base::StateVectorT;
+    using StateMatrixT = Eigen::Matrix<double, STATE_DIM, STATE_DIM>;
+    using ControlMatrixT = Eigen::Matrix<double, CONTROL_DIM, CONTROL_DIM>;
+    using StateControlMatrixT = Eigen::Matrix<double, STATE_DIM, CONTROL_DIM>;
+
+    explicit GNRiccatiSolver(const RiccatiRegularization& settings = RiccatiRegularization());
+
+    void setRegularization(const RiccatiRegularization& settings);
+    const RiccatiRegularization& getRegularization() const { return settings_; }
+
+    void solve() override;
+    void computeStatesAndControls() override;
+    void computeFeedbackMatrices() override {}  // solve() computes L_k
+    void compute_lv() override {}               // solve() computes lv_k
+
+    //! The cost-to-go Hessians S_k and gradients s_k of the last solve().
+    const std::vector<StateMatrixT>& getCostToGoHessians() const { return S_; }
+    const std::vector<StateVectorT>& getCostToGoGradients() const { return sv_; }
+    //! The predicted change of the LQ cost from the solution, sum_k lv_k'(g_k + H_k lv_k / 2).
+    double getPredictedCostChange() const { return predictedChange_; }
+
+protected:
+    void allocateWorkspace() override;
+
+private:
+    void regularize(int k);
+
+    RiccatiRegularization settings_;
+    std::vector<StateMatrixT> S_;
+    std::vector<StateVectorT> sv_;
+    // Per-stage workspace, sized by allocateWorkspace.
+    StateMatrixT SA_;
+    StateControlMatrixT SB_;
+    StateVectorT Sb_;
+    ControlMatrixT H_, Hreg_;
+    FeedbackMatrixT G_, HL_;
+    ControlVectorT g_, Hl_;
+    Eigen::LLT<ControlMatrixT> llt_;
+    Eigen::SelfAdjointEigenSolver<ControlMatrixT> eig_;
+    double predictedChange_ = 0.0;
+};
+
+}  // namespace optcon
+}  // namespace ct
+
+#include "GNRiccatiSolver-impl.h"
+
+namespace ct {
+namespace optcon {
+// Compiled once in libct_optcon (src/Instantiations.cpp).
+extern template class GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
+}  // namespace optcon
+}  // namespace ct

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <string>
+
+#include <ct/core/integration/IntegrationType.h>
+#include <ct/core/sensitivity/SensitivityApproximation.h>
+
+namespace ct {
+namespace optcon {
+
+/**
+ * @brief Line search on the merit function J + rho * sum_k ||d_k||_1 (d_k the shot defects):
+ * try alpha_0, alpha_0 n_alpha, alpha_0 n_alpha^2, ... at most maxIterations times.
+ *
+ * NONE takes the full step; SIMPLE accepts any decrease; ARMIJO accepts
+ * merit(alpha) <= merit(0) + armijo_parameter * alpha * dmerit, with dmerit the directional
+ * derivative of the merit along the Gauss-Newton step; GOLDSTEIN additionally requires
+ * merit(alpha) >= merit(0) + (1 - armijo_parameter) alpha dmerit unless alpha = alpha_0.
+ * Usage: `settings.lineSearchSettings.type = LineSearchSettings::TYPE::ARMIJO;`
+ */
+struct LineSearchSettings {
+    enum class TYPE { NONE = 0, SIMPLE, ARMIJO, GOLDSTEIN };
+    TYPE type = TYPE::SIMPLE;
+    double alpha_0 = 1.0;
+    double n_alpha = 0.5;
+    int maxIterations = 10;
+    double armijo_parameter = 1e-4;
+    bool debugPrint = false;
+
+    //! Throws a ct::Error naming the first bad value.
+    void validate() const;
+};
+
+/**
+ * @brief Settings of the Gauss-Newton shooting solvers (NLOptConSolver), with the original
+ * toolbox's names and defaults; load() reads them from an INFO or .json file.
+ *
+ * nlocp_algorithm GNMS with K_shot = 1 is multiple shooting, K_shot > 1 is GNMS(M), and ILQR is
+ * single shooting (one shot over the whole horizon, feedback in the forward pass).
+ * Usage: `NLOptConSettings s; s.load("solver.info", false, "ilqr");`
+ */
+struct NLOptConSettings {
+    enum NLOCP_ALGORITHM { GNMS = 0, ILQR, NUM_TYPES };
+    using APPROXIMATION = core::SensitivityApproximationSettings::APPROXIMATION;
+
+    NLOCP_ALGORITHM nlocp_algorithm = GNMS;
+    core::IntegrationType integrator = core::RK4;
+    APPROXIMATION discretization = APPROXIMATION::FORWARD_EULER;
+    bool useSensitivityIntegrator = false;  //!< exact A_k, B_k of the integrator map
+    double dt = 0.001;                      //!< stage length
+    int K_sim = 1;                          //!< integration substeps per stage
+    int K_shot = 1;                         //!< stages per shot (GNMS(M))
+    double epsilon = 1e-5;                  //!< Hessian regularisation of the LQ subproblem
+    bool fixedHessianCorrection = false;    //!< epsilon as a fixed shift, else an eigenvalue floor
+    int max_iterations = 100;
+    double min_cost_improvement = 1e-4;  //!< converged when the merit changes by less
+    double maxDefectSum = 1e-5;          //!< ... and the defects sum to less
+    double meritFunctionRho = 0.0;       //!< weight of the defects in the merit function
+    int nThreads = 1;
+    LineSearchSettings lineSearchSettings;
+    bool printSummary = true;
+    bool debugPrint = false;
+
+    //! Reads the keys under `ns` from an INFO (or .json) file; unknown keys and bad values throw
+    //! a ct::Error naming the file and the key. Keys not in the file keep their values.
+    void load(const std::string& filename, bool verbose = false, const std::string& ns = "alg");
+    //! Throws a ct::Error naming the first bad value.
+    void validate() const;
+    //! One line per setting.
+    std::string toString() const;
+    //! Stages per shot for the algorithm: K for ILQR (given K), K_shot for GNMS.
+    int shotLength(int K) const { return nlocp_algorithm == ILQR ? K : K_shot; }
+};
+
+//! The text names of the enums, as in INFO files ("GNMS", "Forward_euler", "ARMIJO").
+std::string toString(NLOptConSettings::NLOCP_ALGORITHM algorithm);
+std::string toString(NLOptConSettings::APPROXIMATION approximation);
+std::string toString(LineSearchSettings::TYPE type);
+
+}  // namespace optcon
+}  // namespace ct

@@ -1,0 +1,169 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ct/core/control/ConstantController.h>
+#include <ct/core/control/StateFeedbackController.h>
+#include <ct/core/integration/Integrator.h>
+#include <ct/core/sensitivity/SensitivityApproximation.h>
+#include <ct/core/sensitivity/SensitivityIntegrator.h>
+#include <ct/core/types/ControlTrajectory.h>
+#include <ct/core/types/StateTrajectory.h>
+
+#include "../lq/GNRiccatiSolver.h"
+#include "../problem/ContinuousOptConProblem.h"
+#include "NLOptConSettings.h"
+#include "ParallelFor.h"
+
+namespace ct {
+namespace optcon {
+
+//! The outcome of NLOptConSolver::solve() or of the last iteration.
+enum class SolverStatus {
+    NOT_STARTED,
+    ITERATING,  //!< the last iteration improved; more may help
+    CONVERGED,
+    MAX_ITERATIONS,
+    LINE_SEARCH_FAILED,
+    DIVERGED,   //!< the LQ subproblem failed (for example an indefinite Hessian)
+    NON_FINITE  //!< the rollouts or the LQ step gave non-finite numbers
+};
+std::string toString(SolverStatus status);
+
+//! What one iteration did and how long each phase took (seconds).
+struct IterationRecord {
+    int iteration = 0;
+    double cost = 0.0, merit = 0.0, defectNorm = 0.0, alpha = 0.0;
+    int lineSearchSteps = 0;
+    double timeRollout = 0.0, timeLinearization = 0.0, timeLQSolve = 0.0, timeLineSearch = 0.0;
+};
+
+/**
+ * @brief The Gauss-Newton shooting family for min dt sum_k L(x_k, u_k, t_k) + Phi(x_K) s.t.
+ * x_{k+1} = F(x_k, u_k) (the integrator over one stage): iLQR (single shooting), GNMS (multiple
+ * shooting) and GNMS(M) (shots of K_shot stages), after Giftthaler et al., "A Family of
+ * Iterative Gauss-Newton Shooting Methods for Nonlinear Optimal Control" (2018).
+ *
+ * Each iteration linearises the dynamics and expands the cost at every stage (in parallel over
+ * stages), solves the LQ subproblem with the shot defects d_k = F(x_k, u_k) - x_{k+1} by the
+ * Riccati recursion, and updates: shot starts x_s += alpha dx_s, controls
+ * u_k += alpha lv_k + L_k (x_new_k - x_k), the states inside a shot by rollout. With one shot this
+ * is iLQR's closed-loop forward pass; with one stage per shot it is GNMS. alpha comes from a line
+ * search on the merit J + rho sum ||d_k||_1. Nothing is allocated inside an iteration.
+ * Usage: `NLOptConSolver<2, 1> solver(problem, settings); solver.setInitialGuess(policy);
+ * solver.solve(); auto policy = solver.getSolution();`
+ */
+template <int STATE_DIM, int CONTROL_DIM>
+class NLOptConSolver {
+public:
+    using ProblemT = ContinuousOptConProblem<STATE_DIM, CONTROL_DIM>;
+    using PolicyT = core::StateFeedbackController<STATE_DIM, CONTROL_DIM>;
+    using StateVectorT = Eigen::Matrix<double, STATE_DIM, 1>;
+    using ControlVectorT = Eigen::Matrix<double, CONTROL_DIM, 1>;
+    using StateMatrixT = Eigen::Matrix<double, STATE_DIM, STATE_DIM>;
+    using StateControlMatrixT = Eigen::Matrix<double, STATE_DIM, CONTROL_DIM>;
+    using FeedbackMatrixT = Eigen::Matrix<double, CONTROL_DIM, STATE_DIM>;
+    using StateArrayT = core::StateVectorArray<STATE_DIM>;
+    using ControlArrayT = core::ControlVectorArray<CONTROL_DIM>;
+    using FeedbackArrayT = core::FeedbackArray<STATE_DIM, CONTROL_DIM>;
+
+    NLOptConSolver(const ProblemT& problem, const NLOptConSettings& settings);
+    ~NLOptConSolver();
+
+    //! Replaces the settings (the workspaces are rebuilt).
+    void configure(const NLOptConSettings& settings);
+    const NLOptConSettings& getSettings() const { return settings_; }
+
+    //! States x_ref (K+1 entries), controls u_ff and gains (K entries each). Shot starts take
+    //! x_ref; inside shots the states follow by rollout with u = u_ff + K (x - x_ref).
+    void setInitialGuess(const PolicyT& initialGuess);
+
+    //! Iterates until converged or max_iterations; returns true when converged.
+    bool solve();
+    //! One iteration; returns true while further iterations may improve the solution.
+    bool runIteration();
+    //! The part of an iteration that does not need the current state: linearisation, cost
+    //! expansion and the Riccati backward pass (real-time iteration, preparation phase).
+    void prepareIteration();
+    //! The rest: the step from the current initial state, line search and update.
+    bool finishIteration();
+
+    //! The time-varying policy u = u_k + L_k (x - x_k), time axis starting at 0.
+    const PolicyT& getSolution();
+    core::StateTrajectory<STATE_DIM> getStateTrajectory() const;
+    core::ControlTrajectory<CONTROL_DIM> getControlTrajectory() const;
+    const StateArrayT& getStates() const { return x_; }
+    const ControlArrayT& getControls() const { return u_; }
+    //! J = dt sum_k L(x_k, u_k, t_k) + Phi(x_K) of the current iterate.
+    double getCost() const { return cost_; }
+    double getMerit() const { return cost_ + settings_.meritFunctionRho * defectNorm_; }
+    //! sum_k ||d_k||_1 over the shot defects.
+    double getDefectNorm() const { return defectNorm_; }
+    SolverStatus getStatus() const { return status_; }
+    const std::string& getLastError() const { return lastError_; }
+    const std::vector<IterationRecord>& getIterationRecords() const { return records_; }
+    int getNumStages() const { return K_; }
+    //! The per-iteration table that printSummary prints.
+    std::string summary() const;
+
+    void changeTimeHorizon(double tf);
+    void changeInitialState(const StateVectorT& x0);
+    void changeCostFunction(const typename ProblemT::CostPtr& cost);
+    void changeNonlinearSystem(const typename ProblemT::SystemPtr& system);
+    void changeLinearSystem(const typename ProblemT::LinearPtr& linearSystem);
+
+private:
+    struct Worker;  // per-thread clones of system, integrator, linearisation and cost
+
+    void build();
+    void propagate(Worker& w, int k, const StateVectorT& x, const ControlVectorT& u,
+                   StateVectorT& xNext);
+    void linearizeStage(Worker& w, int k);
+    double stageCost(Worker& w, int k, const StateVectorT& x, const ControlVectorT& u);
+    double finalCost(Worker& w, const StateVectorT& x);
+    // Rolls out every shot of the candidate for step alpha (alpha = 0 with zero steps gives the
+    // current iterate); writes xc_, uc_, dc_ and returns false if anything was not finite.
+    bool rolloutCandidate(double alpha, bool useStep);
+    double candidateCostAndDefects(double& defectNorm) const;
+    bool isShotStart(int k) const { return k < K_ && k % shotLength_ == 0; }
+    void acceptCandidate();
+    bool checkConvergence(double meritBefore, double meritAfter);
+
+    ProblemT problem_;
+    NLOptConSettings settings_;
+    int K_ = 0, shotLength_ = 1;
+    std::vector<std::unique_ptr<Worker>> workers_;
+    std::unique_ptr<ParallelFor> pool_;
+
+    // The iterate and its defects; candidates of the line search.
+    StateArrayT x_, xc_;
+    ControlArrayT u_, uc_;
+    StateArrayT d_, dc_;
+    std::vector<double> stageCost_, stageCostC_;
+    double cost_ = 0.0, defectNorm_ = 0.0;
+    bool initialized_ = false, prepared_ = false;
+
+    std::shared_ptr<LQOCProblem<STATE_DIM, CONTROL_DIM>> lq_;
+    GNRiccatiSolver<STATE_DIM, CONTROL_DIM> riccati_;
+
+    PolicyT policy_;
+    SolverStatus status_ = SolverStatus::NOT_STARTED;
+    std::string lastError_;
+    std::vector<IterationRecord> records_;
+    IterationRecord current_;
+    int iteration_ = 0;
+};
+
+}  // namespace optcon
+}  // namespace ct
+
+#include "NLOptConSolver-impl.h"
+
+namespace ct {
+namespace optcon {
+// Compiled once in libct_optcon (src/Instantiations.cpp).
+extern template class NLOptConSolver<Eigen::Dynamic, Eigen::Dynamic>;
+}  // namespace optcon
+}  // namespace ct

@@ -1,0 +1,114 @@
+#pragma once
+
+#include <memory>
+#include <sstream>
+
+#include <ct/core/linearization/SystemLinearizer.h>
+#include <ct/core/systems/ControlledSystem.h>
+#include <ct/core/systems/LinearSystem.h>
+
+#include "../costfunction/CostFunctionQuadratic.h"
+
+namespace ct {
+namespace optcon {
+
+/**
+ * @brief A continuous-time optimal control problem: min_u  integral_0^tf L(x, u, t) dt + Phi(x(tf))
+ * subject to x' = f(x, u, t), x(0) = x0.
+ *
+ * It holds the nonlinear system, its linearisation (a numerical-difference SystemLinearizer when
+ * none is given) and the cost function, and validates them with verify().
+ * Usage: `ContinuousOptConProblem<2, 1> problem(3.0, x0, system, cost, linearizer);`
+ */
+template <int STATE_DIM, int CONTROL_DIM>
+class ContinuousOptConProblem {
+public:
+    using StateVectorT = Eigen::Matrix<double, STATE_DIM, 1>;
+    using SystemPtr = std::shared_ptr<core::ControlledSystem<STATE_DIM, CONTROL_DIM>>;
+    using LinearPtr = std::shared_ptr<core::LinearSystem<STATE_DIM, CONTROL_DIM>>;
+    using CostPtr = std::shared_ptr<CostFunctionQuadratic<STATE_DIM, CONTROL_DIM>>;
+
+    ContinuousOptConProblem(double tf, const StateVectorT& x0, SystemPtr nonlinearSystem,
+                            CostPtr costFunction, LinearPtr linearSystem = nullptr)
+        : tf_(tf),
+          x0_(x0),
+          system_(std::move(nonlinearSystem)),
+          linearSystem_(std::move(linearSystem)),
+          cost_(std::move(costFunction)) {
+        if (system_ && !linearSystem_)
+            linearSystem_ =
+                std::make_shared<core::SystemLinearizer<STATE_DIM, CONTROL_DIM>>(system_);
+        verify();
+    }
+
+    //! Throws a ct::Error naming what is missing or inconsistent.
+    void verify() const {
+        const char* where = "ContinuousOptConProblem";
+        if (!system_)
+            throw ct::Error(std::string(where) + ": the nonlinear system is null");
+        if (!linearSystem_)
+            throw ct::Error(std::string(where) + ": the linear system is null");
+        if (!cost_)
+            throw ct::Error(std::string(where) + ": the cost function is null");
+        if (!(tf_ > 0.0) || !std::isfinite(tf_)) {
+            std::ostringstream os;
+            os << where << ": the time horizon tf must be finite and > 0, got " << tf_;
+            throw ct::Error(os.str());
+        }
+        const int n = system_->stateDim(), m = system_->controlDim();
+        core::checkSize(x0_, n, where, "initial state x0");
+        core::checkFinite(x0_, where, "initial state x0");
+        std::ostringstream os;
+        if (linearSystem_->stateDim() != n || linearSystem_->controlDim() != m)
+            os << "the linear system has " << linearSystem_->stateDim() << " states and "
+               << linearSystem_->controlDim() << " controls";
+        else if (cost_->stateDim() != n || cost_->controlDim() != m)
+            os << "the cost function has " << cost_->stateDim() << " states and "
+               << cost_->controlDim() << " controls";
+        if (!os.str().empty())
+            throw ct::Error(std::string(where) + ": " + os.str() + ", the system " +
+                            std::to_string(n) + " and " + std::to_string(m));
+    }
+
+    double getTimeHorizon() const { return tf_; }
+    void setTimeHorizon(double tf) {
+        tf_ = tf;
+        verify();
+    }
+    const StateVectorT& getInitialState() const { return x0_; }
+    void setInitialState(const StateVectorT& x0) {
+        x0_ = x0;
+        verify();
+    }
+    const SystemPtr& getNonlinearSystem() const { return system_; }
+    void setNonlinearSystem(const SystemPtr& s) {
+        system_ = s;
+        verify();
+    }
+    const LinearPtr& getLinearSystem() const { return linearSystem_; }
+    void setLinearSystem(const LinearPtr& s) {
+        linearSystem_ = s;
+        verify();
+    }
+    const CostPtr& getCostFunction() const { return cost_; }
+    void setCostFunction(const CostPtr& c) {
+        cost_ = c;
+        verify();
+    }
+    int stateDim() const { return system_->stateDim(); }
+    int controlDim() const { return system_->controlDim(); }
+
+private:
+    double tf_;
+    StateVectorT x0_;
+    SystemPtr system_;
+    LinearPtr linearSystem_;
+    CostPtr cost_;
+};
+
+//! The original toolbox's name for the continuous-time problem.
+template <int STATE_DIM, int CONTROL_DIM>
+using OptConProblem = ContinuousOptConProblem<STATE_DIM, CONTROL_DIM>;
+
+}  // namespace optcon
+}  // namespace ct

@@ -1,0 +1,332 @@
+#include <ct/core/common/Error.h>
+#include <ct/optcon/nloc/NLOptConSettings.h>
+
+#include <boost/property_tree/info_parser.hpp>
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace ct {
+namespace optcon {
+
+namespace {
+
+using boost::property_tree::ptree;
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
+// Reads a file as INFO, or as JSON when it ends in .json; errors name the file and the line.
+ptree readTree(const std::string& filename) {
+    std::ifstream probe(filename);
+    if (!probe)
+        throw ct::Error("cannot open settings file '" + filename + "'");
+    ptree tree;
+    const bool json =
+        filename.size() >= 5 && lower(filename.substr(filename.size() - 5)) == ".json";
+    try {
+        if (json)
+            boost::property_tree::read_json(filename, tree);
+        else
+            boost::property_tree::read_info(filename, tree);
+    } catch (const boost::property_tree::file_parser_error& e) {
+        std::ostringstream os;
+        os << "malformed settings file '" << filename << "' at line " << e.line() << ": "
+           << e.message();
+        throw ct::Error(os.str());
+    }
+    return tree;
+}
+
+class Reader {
+public:
+    Reader(std::string file, std::string block)
+        : file_(std::move(file)), block_(std::move(block)) {}
+
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+        throw ct::Error("settings file '" + file_ + "', block '" + block_ + "', key '" + key +
+                        "': " + what);
+    }
+    double number(const std::string& key, const std::string& text) const {
+        try {
+            std::size_t used = 0;
+            const double v = std::stod(text, &used);
+            if (used != text.size() || !std::isfinite(v))
+                throw std::invalid_argument(text);
+            return v;
+        } catch (const std::exception&) {
+            fail(key, "expected a finite number, got '" + text + "'");
+        }
+    }
+    int integer(const std::string& key, const std::string& text) const {
+        const double v = number(key, text);
+        if (v != std::floor(v) || std::abs(v) > 1e9)
+            fail(key, "expected an integer, got '" + text + "'");
+        return static_cast<int>(v);
+    }
+    bool boolean(const std::string& key, const std::string& text) const {
+        const std::string t = lower(text);
+        if (t == "true" || t == "1")
+            return true;
+        if (t == "false" || t == "0")
+            return false;
+        fail(key, "expected true or false, got '" + text + "'");
+    }
+    template <typename E>
+    E choice(const std::string& key, const std::string& text,
+             const std::map<std::string, E>& options) const {
+        const auto it = options.find(lower(text));
+        if (it != options.end())
+            return it->second;
+        std::string known;
+        for (const auto& o : options)
+            known += (known.empty() ? "" : ", ") + o.first;
+        fail(key, "unknown value '" + text + "' (expected one of: " + known + ")");
+    }
+
+private:
+    std::string file_, block_;
+};
+
+using Handlers = std::map<std::string, std::function<void(const std::string&)>>;
+
+void apply(const ptree& block, const Handlers& handlers, const Reader& reader,
+           const std::map<std::string, std::function<void(const ptree&)>>& subBlocks = {}) {
+    for (const auto& entry : block) {
+        const std::string& key = entry.first;
+        const auto sub = subBlocks.find(key);
+        if (sub != subBlocks.end()) {
+            sub->second(entry.second);
+            continue;
+        }
+        const auto h = handlers.find(key);
+        if (h == handlers.end())
+            reader.fail(key, "unknown key");
+        if (!entry.second.empty())
+            reader.fail(key, "expected a value, got a block");
+        h->second(entry.second.data());
+    }
+}
+
+}  // namespace
+
+std::string toString(NLOptConSettings::NLOCP_ALGORITHM algorithm) {
+    switch (algorithm) {
+        case NLOptConSettings::GNMS:
+            return "GNMS";
+        case NLOptConSettings::ILQR:
+            return "ILQR";
+        default:
+            return "unknown";
+    }
+}
+
+std::string toString(NLOptConSettings::APPROXIMATION a) {
+    using A = NLOptConSettings::APPROXIMATION;
+    switch (a) {
+        case A::FORWARD_EULER:
+            return "Forward_euler";
+        case A::BACKWARD_EULER:
+            return "Backward_euler";
+        case A::SYMPLECTIC_EULER:
+            return "Symplectic_euler";
+        case A::TUSTIN:
+            return "Tustin";
+        case A::MATRIX_EXPONENTIAL:
+            return "Matrix_exponential";
+    }
+    return "unknown";
+}
+
+std::string toString(LineSearchSettings::TYPE type) {
+    switch (type) {
+        case LineSearchSettings::TYPE::NONE:
+            return "NONE";
+        case LineSearchSettings::TYPE::SIMPLE:
+            return "SIMPLE";
+        case LineSearchSettings::TYPE::ARMIJO:
+            return "ARMIJO";
+        case LineSearchSettings::TYPE::GOLDSTEIN:
+            return "GOLDSTEIN";
+    }
+    return "unknown";
+}
+
+void LineSearchSettings::validate() const {
+    std::ostringstream os;
+    if (!(alpha_0 > 0.0 && alpha_0 <= 1.0))
+        os << "alpha_0 must be in (0, 1], got " << alpha_0;
+    else if (!(n_alpha > 0.0 && n_alpha < 1.0))
+        os << "n_alpha must be in (0, 1), got " << n_alpha;
+    else if (maxIterations < 1)
+        os << "maxIterations must be >= 1, got " << maxIterations;
+    else if (!(armijo_parameter > 0.0 && armijo_parameter < 0.5))
+        os << "armijo_parameter must be in (0, 0.5), got " << armijo_parameter;
+    if (!os.str().empty())
+        throw ct::Error("LineSearchSettings: " + os.str());
+}
+
+void NLOptConSettings::validate() const {
+    std::ostringstream os;
+    if (nlocp_algorithm != GNMS && nlocp_algorithm != ILQR)
+        os << "unknown nlocp_algorithm " << static_cast<int>(nlocp_algorithm);
+    else if (!(dt > 0.0) || !std::isfinite(dt))
+        os << "dt must be finite and > 0, got " << dt;
+    else if (K_sim < 1)
+        os << "K_sim must be >= 1, got " << K_sim;
+    else if (K_shot < 1)
+        os << "K_shot must be >= 1, got " << K_shot;
+    else if (!(epsilon >= 0.0) || !std::isfinite(epsilon))
+        os << "epsilon must be finite and >= 0, got " << epsilon;
+    else if (max_iterations < 1)
+        os << "max_iterations must be >= 1, got " << max_iterations;
+    else if (!(min_cost_improvement >= 0.0))
+        os << "min_cost_improvement must be >= 0, got " << min_cost_improvement;
+    else if (!(maxDefectSum >= 0.0))
+        os << "maxDefectSum must be >= 0, got " << maxDefectSum;
+    else if (!(meritFunctionRho >= 0.0) || !std::isfinite(meritFunctionRho))
+        os << "meritFunctionRho must be finite and >= 0, got " << meritFunctionRho;
+    else if (nThreads < 1)
+        os << "nThreads must be >= 1, got " << nThreads;
+    if (!os.str().empty())
+        throw ct::Error("NLOptConSettings: " + os.str());
+    lineSearchSettings.validate();
+}
+
+void NLOptConSettings::load(const std::string& filename, bool verbose, const std::string& ns) {
+    const ptree tree = readTree(filename);
+    const auto block = tree.get_child_optional(ns);
+    if (!block)
+        throw ct::Error("settings file '" + filename + "': no block named '" + ns + "'");
+    const Reader r(filename, ns);
+    NLOptConSettings s = *this;
+    const std::map<std::string, core::IntegrationType> integrators = {
+        {"euler", core::EULER},
+        {"rk4", core::RK4},
+        {"modified_midpoint", core::MODIFIED_MIDPOINT},
+        {"ode45", core::ODE45},
+        {"rk5variable", core::RK5VARIABLE},
+        {"rk78", core::RK78},
+        {"bulirschstoer", core::BULIRSCHSTOER},
+        {"eulerct", core::EULERCT},
+        {"rk4ct", core::RK4CT},
+        {"euler_sym", core::EULER_SYM},
+        {"rk_sym", core::RK_SYM}};
+    using A = APPROXIMATION;
+    const std::map<std::string, A> approximations = {{"forward_euler", A::FORWARD_EULER},
+                                                     {"backward_euler", A::BACKWARD_EULER},
+                                                     {"symplectic_euler", A::SYMPLECTIC_EULER},
+                                                     {"tustin", A::TUSTIN},
+                                                     {"matrix_exponential", A::MATRIX_EXPONENTIAL}};
+    const std::map<std::string, NLOCP_ALGORITHM> algorithms = {{"gnms", GNMS}, {"ilqr", ILQR}};
+    const Handlers handlers = {
+        {"nlocp_algorithm",
+         [&](const std::string& v) {
+             s.nlocp_algorithm = r.choice("nlocp_algorithm", v, algorithms);
+         }},
+        {"integrator",
+         [&](const std::string& v) { s.integrator = r.choice("integrator", v, integrators); }},
+        {"discretization",
+         [&](const std::string& v) {
+             s.discretization = r.choice("discretization", v, approximations);
+         }},
+        {"useSensitivityIntegrator",
+         [&](const std::string& v) {
+             s.useSensitivityIntegrator = r.boolean("useSensitivityIntegrator", v);
+         }},
+        {"dt", [&](const std::string& v) { s.dt = r.number("dt", v); }},
+        {"K_sim", [&](const std::string& v) { s.K_sim = r.integer("K_sim", v); }},
+        {"K_shot", [&](const std::string& v) { s.K_shot = r.integer("K_shot", v); }},
+        {"epsilon", [&](const std::string& v) { s.epsilon = r.number("epsilon", v); }},
+        {"fixedHessianCorrection",
+         [&](const std::string& v) {
+             s.fixedHessianCorrection = r.boolean("fixedHessianCorrection", v);
+         }},
+        {"max_iterations",
+         [&](const std::string& v) { s.max_iterations = r.integer("max_iterations", v); }},
+        {"min_cost_improvement",
+         [&](const std::string& v) {
+             s.min_cost_improvement = r.number("min_cost_improvement", v);
+         }},
+        {"maxDefectSum",
+         [&](const std::string& v) { s.maxDefectSum = r.number("maxDefectSum", v); }},
+        {"meritFunctionRho",
+         [&](const std::string& v) { s.meritFunctionRho = r.number("meritFunctionRho", v); }},
+        {"nThreads", [&](const std::string& v) { s.nThreads = r.integer("nThreads", v); }},
+        {"printSummary",
+         [&](const std::string& v) { s.printSummary = r.boolean("printSummary", v); }},
+        {"debugPrint", [&](const std::string& v) { s.debugPrint = r.boolean("debugPrint", v); }},
+    };
+    const std::map<std::string, LineSearchSettings::TYPE> types = {
+        {"none", LineSearchSettings::TYPE::NONE},
+        {"simple", LineSearchSettings::TYPE::SIMPLE},
+        {"armijo", LineSearchSettings::TYPE::ARMIJO},
+        {"goldstein", LineSearchSettings::TYPE::GOLDSTEIN}};
+    auto lineSearch = [&](const ptree& sub) {
+        const Reader lr(filename, ns + ".line_search");
+        LineSearchSettings& l = s.lineSearchSettings;
+        const Handlers lh = {
+            {"type", [&](const std::string& v) { l.type = lr.choice("type", v, types); }},
+            // The original's boolean switch: active false means no line search.
+            {"active",
+             [&](const std::string& v) {
+                 if (!lr.boolean("active", v))
+                     l.type = LineSearchSettings::TYPE::NONE;
+             }},
+            {"alpha_0", [&](const std::string& v) { l.alpha_0 = lr.number("alpha_0", v); }},
+            {"n_alpha", [&](const std::string& v) { l.n_alpha = lr.number("n_alpha", v); }},
+            {"maxIterations",
+             [&](const std::string& v) { l.maxIterations = lr.integer("maxIterations", v); }},
+            {"armijo_parameter",
+             [&](const std::string& v) { l.armijo_parameter = lr.number("armijo_parameter", v); }},
+            {"debugPrint",
+             [&](const std::string& v) { l.debugPrint = lr.boolean("debugPrint", v); }},
+        };
+        apply(sub, lh, lr);
+    };
+    apply(*block, handlers, r, {{"line_search", lineSearch}});
+    try {
+        s.validate();
+    } catch (const ct::Error& e) {
+        throw ct::Error("settings file '" + filename + "', block '" + ns + "': " + e.what());
+    }
+    *this = s;
+    if (verbose)
+        std::cout << "NLOptConSettings loaded from '" << filename << "':\n" << toString();
+}
+
+std::string NLOptConSettings::toString() const {
+    std::ostringstream os;
+    os << "  nlocp_algorithm          " << optcon::toString(nlocp_algorithm) << "\n"
+       << "  integrator               " << core::toString(integrator) << "\n"
+       << "  discretization           " << optcon::toString(discretization) << "\n"
+       << "  useSensitivityIntegrator " << (useSensitivityIntegrator ? "true" : "false") << "\n"
+       << "  dt                       " << dt << "\n"
+       << "  K_sim                    " << K_sim << "\n"
+       << "  K_shot                   " << K_shot << "\n"
+       << "  epsilon                  " << epsilon << "\n"
+       << "  max_iterations           " << max_iterations << "\n"
+       << "  min_cost_improvement     " << min_cost_improvement << "\n"
+       << "  maxDefectSum             " << maxDefectSum << "\n"
+       << "  meritFunctionRho         " << meritFunctionRho << "\n"
+       << "  nThreads                 " << nThreads << "\n"
+       << "  line_search.type         " << optcon::toString(lineSearchSettings.type) << "\n"
+       << "  line_search.alpha_0      " << lineSearchSettings.alpha_0 << "\n"
+       << "  line_search.n_alpha      " << lineSearchSettings.n_alpha << "\n"
+       << "  line_search.maxIterations " << lineSearchSettings.maxIterations << "\n";
+    return os.str();
+}
+
+}  // namespace optcon
+}  // namespace ct

@@ -1,0 +1,27 @@
+#include <ct/optcon/nloc/NLOptConSolver.h>
+
+namespace ct {
+namespace optcon {
+
+std::string toString(SolverStatus status) {
+    switch (status) {
+        case SolverStatus::NOT_STARTED:
+            return "not started";
+        case SolverStatus::ITERATING:
+            return "iterating";
+        case SolverStatus::CONVERGED:
+            return "converged";
+        case SolverStatus::MAX_ITERATIONS:
+            return "max iterations reached";
+        case SolverStatus::LINE_SEARCH_FAILED:
+            return "line search failed";
+        case SolverStatus::DIVERGED:
+            return "diverged";
+        case SolverStatus::NON_FINITE:
+            return "non-finite";
+    }
+    return "unknown";
+}
+
+}  // namespace optcon
+}  // namespace ct

@@ -1,0 +1,124 @@
+// GNRiccatiSolver equals a dense KKT solve of the same LQ problem (DenseKKT.h) to 1e-9.
+#include <gtest/gtest.h>
+
+#include <ct/optcon/lq/GNRiccatiSolver.h>
+#include <random>
+
+#include "DenseKKT.h"
+
+using namespace ct::optcon;
+
+namespace {
+template <int N, int M>
+std::shared_ptr<LQOCProblem<N, M>> randomProblem(int K, int n, int m, unsigned seed) {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    auto rnd = [&](int r, int c) {
+        return Eigen::MatrixXd::NullaryExpr(r, c, [&] { return d(gen); }).eval();
+    };
+    auto p = std::make_shared<LQOCProblem<N, M>>(K, n, m);
+    for (int k = 0; k <= K; ++k) {
+        const Eigen::MatrixXd Lq = rnd(n, n);
+        p->Q_[k] = Lq * Lq.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+        p->qv_[k] = rnd(n, 1);
+        if (k == K)
+            break;
+        p->A_[k] = Eigen::MatrixXd::Identity(n, n) + 0.3 * rnd(n, n);
+        p->B_[k] = rnd(n, m);
+        p->b_[k] = 0.1 * rnd(n, 1);
+        const Eigen::MatrixXd Lr = rnd(m, m);
+        p->R_[k] = Lr * Lr.transpose() + Eigen::MatrixXd::Identity(m, m);
+        p->P_[k] = 0.1 * rnd(m, n);
+        p->rv_[k] = rnd(m, 1);
+    }
+    p->dx0_ = rnd(n, 1);
+    return p;
+}
+
+template <int N, int M>
+double maxDifferenceToKKT(GNRiccatiSolver<N, M>& solver, const LQOCProblem<N, M>& p) {
+    const Eigen::VectorXd z = ct_test::denseKKT(p);
+    const int n = p.stateDim(), m = p.controlDim(), K = p.getNumberOfStages();
+    double diff = 0.0;
+    for (int k = 0; k <= K; ++k)
+        diff = std::max(diff,
+                        (solver.getSolutionState()[k] - z.segment(k * n, n)).cwiseAbs().maxCoeff());
+    for (int k = 0; k < K; ++k)
+        diff = std::max(diff, (solver.getSolutionControl()[k] - z.segment((K + 1) * n + k * m, m))
+                                  .cwiseAbs()
+                                  .maxCoeff());
+    return diff;
+}
+}  // namespace
+
+TEST(GNRiccatiSolver, EqualsDenseKKTSolve) {
+    auto p = randomProblem<4, 2>(8, 4, 2, 1u);
+    GNRiccatiSolver<4, 2> solver;
+    solver.setProblem(p);
+    solver.solve();
+    solver.computeStatesAndControls();
+    EXPECT_LT(maxDifferenceToKKT(solver, *p), 1e-9);
+    // The policy reproduces the controls: du_k = lv_k + L_k dx_k.
+    for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector2d du =
+            solver.get_lv()[k] + solver.getFeedback()[k] * solver.getSolutionState()[k];
+        EXPECT_LT((du - solver.getSolutionControl()[k]).cwiseAbs().maxCoeff(), 1e-12);
+    }
+}
+
+TEST(GNRiccatiSolver, DynamicSizeAndResolveAfterDataChange) {
+    auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(12, 5, 3, 7u);
+    GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> solver;
+    solver.setProblem(p);
+    solver.solve();
+    solver.computeStatesAndControls();
+    EXPECT_LT(maxDifferenceToKKT(solver, *p), 1e-9);
+    p->qv_[3] *= -2.0;  // same sizes, new data: no new setProblem needed
+    solver.solve();
+    solver.computeStatesAndControls();
+    EXPECT_LT(maxDifferenceToKKT(solver, *p), 1e-9);
+}
+
+TEST(GNRiccatiSolver, RegularisesIndefiniteHessiansOrReportsThem) {
+    auto p = randomProblem<2, 1>(5, 2, 1, 3u);
+    for (auto& R : p->R_)
+        R(0, 0) = -5.0;  // indefinite control weight
+    GNRiccatiSolver<2, 1> plain;
+    plain.setProblem(p);
+    try {
+        plain.solve();
+        FAIL() << "expected a ct::Error";
+    } catch (const ct::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos);
+    }
+    RiccatiRegularization reg;
+    reg.fixedHessianCorrection = false;
+    reg.epsilon = 1e-3;
+    GNRiccatiSolver<2, 1> floored(reg);
+    floored.setProblem(p);
+    floored.solve();
+    floored.computeStatesAndControls();
+    for (const auto& du : floored.getSolutionControl())
+        EXPECT_TRUE(du.allFinite());
+    EXPECT_LT(floored.getSmallestEigenvalue(), 0.0);  // it saw the indefinite Hessian
+    RiccatiRegularization bad;
+    bad.epsilon = -1.0;
+    EXPECT_THROW((GNRiccatiSolver<2, 1>{bad}), ct::Error);
+}
+
+TEST(GNRiccatiSolver, RejectsConstrainedAndResizedProblems) {
+    auto p = randomProblem<2, 1>(5, 2, 1, 4u);
+    GNRiccatiSolver<2, 1> solver;
+    solver.setProblem(p);
+    p->setBoxConstraints(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1),
+                         Eigen::Matrix<double, 1, 1>::Constant(-1),
+                         Eigen::Matrix<double, 1, 1>::Constant(1));
+    EXPECT_THROW(solver.solve(), ct::Error);
+    p->clearConstraints();
+    p->changeNumStages(7);
+    EXPECT_THROW(solver.solve(), ct::Error);
+    EXPECT_THROW(p->setBoxConstraints(Eigen::Vector2d(1, -1), Eigen::Vector2d(0, 1),
+                                      Eigen::Matrix<double, 1, 1>::Constant(-1),
+                                      Eigen::Matrix<double, 1, 1>::Constant(1)),
+                 ct::Error);  // lower bound above upper bound
+}

@@ -1,0 +1,116 @@
+#pragma once
+
+// Nonlinear test problems for the Gauss-Newton shooting solvers.
+
+#include <ct/optcon/optcon.h>
+
+#include "../../core/derivatives/ReferenceFunctions.h"
+
+namespace ct_test {
+
+//! A damped pendulum, theta = 0 hanging down: theta'' = -g/l sin(theta) - d theta' + u/(m l^2).
+template <typename SCALAR>
+struct PendulumDynamics {
+    static constexpr double g = 9.81, l = 1.0, m = 1.0, d = 0.1;
+    template <typename XV, typename UV, typename DX>
+    static void f(const XV& x, const UV& u, DX& dx) {
+        using std::sin;
+        dx(0) = x(1);
+        dx(1) = -g / l * sin(x(0)) - d * x(1) + u(0) / (m * l * l);
+    }
+};
+
+template <int N = 2, int M = 1>
+class Pendulum : public ct::core::ControlledSystem<N, M> {
+public:
+    using Base = ct::core::ControlledSystem<N, M>;
+    Pendulum() : Base(2, 1, ct::core::GENERAL) {}
+    Pendulum* clone() const override { return new Pendulum(*this); }
+    void computeControlledDynamics(const typename Base::StateVectorT& x, const double&,
+                                   const typename Base::ControlVectorT& u,
+                                   typename Base::StateVectorT& dx) override {
+        PendulumDynamics<double>::f(x, u, dx);
+    }
+};
+
+//! Analytic Jacobians of the pendulum.
+template <int N = 2, int M = 1>
+class PendulumLinear : public ct::core::LinearSystem<N, M> {
+public:
+    using Base = ct::core::LinearSystem<N, M>;
+    PendulumLinear() : Base(2, 1) {
+        A_.setZero(2, 2);
+        B_.setZero(2, 1);
+    }
+    PendulumLinear* clone() const override { return new PendulumLinear(*this); }
+    const typename Base::StateMatrixT& getDerivativeState(const typename Base::StateVectorT& x,
+                                                          const typename Base::ControlVectorT&,
+                                                          const double = 0.0) override {
+        using P = PendulumDynamics<double>;
+        A_ << 0, 1, -P::g / P::l * std::cos(x(0)), -P::d;
+        return A_;
+    }
+    const typename Base::StateControlMatrixT& getDerivativeControl(
+        const typename Base::StateVectorT&, const typename Base::ControlVectorT&,
+        const double = 0.0) override {
+        B_ << 0, 1.0 / (PendulumDynamics<double>::m * PendulumDynamics<double>::l *
+                        PendulumDynamics<double>::l);
+        return B_;
+    }
+
+private:
+    typename Base::StateMatrixT A_;
+    typename Base::StateControlMatrixT B_;
+};
+
+//! The 12-state quadrotor of ReferenceFunctions.h as a system: x = [p, euler, v, omega].
+class QuadrotorSystem : public ct::core::ControlledSystem<12, 4> {
+public:
+    QuadrotorSystem* clone() const override { return new QuadrotorSystem(*this); }
+    void computeControlledDynamics(const StateVectorT& x, const double&, const ControlVectorT& u,
+                                   StateVectorT& dx) override {
+        Eigen::Matrix<double, 16, 1> z;
+        z << x, u;
+        Quadrotor{}(z, dx);
+    }
+};
+
+//! Swing-up cost: stage (x - x_T)'Q(x - x_T) + u'Ru, final (x - x_T)'Q_f(x - x_T), x_T upright.
+template <int N = 2, int M = 1>
+std::shared_ptr<ct::optcon::CostFunctionAnalytical<N, M>> pendulumCost() {
+    using namespace ct::optcon;
+    Eigen::Matrix<double, N, N> Q = Eigen::Vector2d(0.5, 0.05).asDiagonal();
+    Eigen::Matrix<double, N, N> Qf = Eigen::Vector2d(200.0, 20.0).asDiagonal();
+    Eigen::Matrix<double, M, M> R = Eigen::Matrix<double, M, M>::Constant(1, 1, 0.02);
+    Eigen::Matrix<double, N, 1> xT(2);
+    xT << M_PI, 0.0;
+    Eigen::Matrix<double, M, 1> u0 = Eigen::Matrix<double, M, 1>::Zero(1);
+    auto cost = std::make_shared<CostFunctionAnalytical<N, M>>(2, 1);
+    cost->addIntermediateTerm(std::make_shared<TermQuadratic<N, M>>(Q, R, xT, u0, "stage"));
+    cost->addFinalTerm(std::make_shared<TermQuadratic<N, M>>(
+        Qf, Eigen::Matrix<double, M, M>::Zero(1, 1), xT, u0, "final"));
+    return cost;
+}
+
+//! Tight settings: exact sensitivities of RK4, no regularisation, Armijo line search.
+inline ct::optcon::NLOptConSettings tightSettings(ct::optcon::NLOptConSettings::NLOCP_ALGORITHM a,
+                                                  int K_shot, double dt) {
+    ct::optcon::NLOptConSettings s;
+    s.nlocp_algorithm = a;
+    s.K_shot = K_shot;
+    s.dt = dt;
+    s.integrator = ct::core::RK4;
+    s.useSensitivityIntegrator = true;
+    s.epsilon = 0.0;
+    s.fixedHessianCorrection = true;
+    s.max_iterations = 300;
+    s.min_cost_improvement = 1e-12;
+    s.maxDefectSum = 1e-10;
+    s.meritFunctionRho = 10.0;
+    s.lineSearchSettings.type = ct::optcon::LineSearchSettings::TYPE::ARMIJO;
+    s.lineSearchSettings.maxIterations = 30;
+    s.printSummary = false;
+    return s;
+}
+
+}  // namespace ct_test
