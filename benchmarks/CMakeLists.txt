@@ -11,3 +11,5 @@ endfunction()
 
 ct_add_benchmark(bench_integrators core/IntegratorBenchmark.cpp LIBS ct::core)
 ct_add_benchmark(bench_derivatives core/DerivativesBenchmark.cpp LIBS ct::core)
+ct_add_benchmark(bench_riccati optcon/RiccatiBenchmark.cpp LIBS ct::optcon)
+ct_add_benchmark(bench_nlocp optcon/NLOptConBenchmark.cpp LIBS ct::optcon)

@@ -2,6 +2,7 @@
 
 // Nonlinear test problems for the Gauss-Newton shooting solvers.
 
+#include <ct/core/linearization/ADCodegenLinearizer.h>
 #include <ct/optcon/optcon.h>
 
 #include "../../core/derivatives/ReferenceFunctions.h"
@@ -63,17 +64,55 @@ private:
     typename Base::StateControlMatrixT B_;
 };
 
-//! The 12-state quadrotor of ReferenceFunctions.h as a system: x = [p, euler, v, omega].
-class QuadrotorSystem : public ct::core::ControlledSystem<12, 4> {
+//! The 12-state quadrotor of ReferenceFunctions.h as a system: x = [p, euler, v, omega],
+//! u = [thrust, moments]; templated on the scalar for the AD and codegen linearizers.
+template <typename SCALAR = double>
+class QuadrotorSystem : public ct::core::ControlledSystem<12, 4, SCALAR> {
 public:
+    using Base = ct::core::ControlledSystem<12, 4, SCALAR>;
     QuadrotorSystem* clone() const override { return new QuadrotorSystem(*this); }
-    void computeControlledDynamics(const StateVectorT& x, const double&, const ControlVectorT& u,
-                                   StateVectorT& dx) override {
-        Eigen::Matrix<double, 16, 1> z;
-        z << x, u;
+    void computeControlledDynamics(const typename Base::StateVectorT& x, const SCALAR&,
+                                   const typename Base::ControlVectorT& u,
+                                   typename Base::StateVectorT& dx) override {
+        Eigen::Matrix<SCALAR, 16, 1> z;
+        for (int i = 0; i < 12; ++i)
+            z(i) = x(i);
+        for (int i = 0; i < 4; ++i)
+            z(12 + i) = u(i);
         Quadrotor{}(z, dx);
     }
 };
+
+//! Point-to-point flight of the quadrotor to p = (1, 0.5, 0.3) around hover thrust (9.81).
+inline ct::optcon::ContinuousOptConProblem<12, 4> quadrotorProblem(double tf,
+                                                                   const std::string& jitName) {
+    using namespace ct::optcon;
+    auto linearizer = std::make_shared<ct::core::ADCodegenLinearizer<12, 4>>(
+        std::make_shared<QuadrotorSystem<ct::core::ADCGScalar>>());
+    linearizer->compileJIT(jitName);
+    Eigen::Matrix<double, 12, 1> qd;
+    qd << 10, 10, 10, 1, 1, 1, 1, 1, 1, 0.1, 0.1, 0.1;
+    const Eigen::Matrix<double, 12, 12> Q = (0.1 * qd).asDiagonal();
+    const Eigen::Matrix<double, 12, 12> Qf = (10.0 * qd).asDiagonal();
+    const Eigen::Matrix4d R = Eigen::Vector4d(0.1, 10, 10, 10).asDiagonal();
+    Eigen::Matrix<double, 12, 1> xT = Eigen::Matrix<double, 12, 1>::Zero();
+    xT.head<3>() << 1.0, 0.5, 0.3;
+    const Eigen::Vector4d uHover(9.81, 0, 0, 0);
+    auto cost = std::make_shared<CostFunctionAnalytical<12, 4>>();
+    cost->addIntermediateTerm(std::make_shared<TermQuadratic<12, 4>>(Q, R, xT, uHover));
+    cost->addFinalTerm(
+        std::make_shared<TermQuadratic<12, 4>>(Qf, Eigen::Matrix4d::Zero(), xT, uHover));
+    return ContinuousOptConProblem<12, 4>(tf, Eigen::Matrix<double, 12, 1>::Zero(),
+                                          std::make_shared<QuadrotorSystem<>>(), cost, linearizer);
+}
+
+//! Hover as the initial guess: zero states, hover thrust, no feedback.
+inline ct::core::StateFeedbackController<12, 4> hoverGuess(int K, double dt) {
+    ct::core::StateVectorArray<12> x(K + 1, Eigen::Matrix<double, 12, 1>::Zero());
+    ct::core::ControlVectorArray<4> u(K, Eigen::Vector4d(9.81, 0, 0, 0));
+    ct::core::FeedbackArray<12, 4> L(K, Eigen::Matrix<double, 4, 12>::Zero());
+    return ct::core::StateFeedbackController<12, 4>(x, u, L, dt);
+}
 
 //! Swing-up cost: stage (x - x_T)'Q(x - x_T) + u'Ru, final (x - x_T)'Q_f(x - x_T), x_T upright.
 template <int N = 2, int M = 1>

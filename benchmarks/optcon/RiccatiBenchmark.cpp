@@ -1,0 +1,70 @@
+// The Riccati backward pass of GNRiccatiSolver: n = 36, m = 12 (the quadruped's sizes), time per
+// stage and achieved GFLOP/s, and the time against the horizon K (it must stay linear).
+#include <benchmark/benchmark.h>
+#include <ct/optcon/lq/GNRiccatiSolver.h>
+
+#include <random>
+
+using namespace ct::optcon;
+
+namespace {
+template <int N, int M>
+std::shared_ptr<LQOCProblem<N, M>> makeProblem(int K, int n, int m) {
+    std::mt19937 gen(42);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    auto rnd = [&](int r, int c) {
+        return Eigen::MatrixXd::NullaryExpr(r, c, [&] { return d(gen); }).eval();
+    };
+    auto p = std::make_shared<LQOCProblem<N, M>>(K, n, m);
+    const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) + 0.05 * rnd(n, n);
+    const Eigen::MatrixXd B = 0.1 * rnd(n, m);
+    for (int k = 0; k <= K; ++k) {
+        p->Q_[k] = Eigen::MatrixXd::Identity(n, n);
+        p->qv_[k] = rnd(n, 1);
+        if (k == K)
+            break;
+        p->A_[k] = A;
+        p->B_[k] = B;
+        p->b_[k] = 0.01 * rnd(n, 1);
+        p->R_[k] = Eigen::MatrixXd::Identity(m, m);
+        p->rv_[k] = rnd(m, 1);
+    }
+    return p;
+}
+
+// Multiply-adds of one backward stage, counted from the products in GNRiccatiSolver::solve:
+// S*A, A'(SA) (n^3 each), S*B, B'(SA) (n^2 m each), B'(SB), H*L (n m^2 each), L'(HL), L'G, G'L
+// (n^2 m each), the Cholesky (m^3/6) and its solve for L (n m^2); 2 flops per multiply-add.
+double flopsPerStage(double n, double m) {
+    return 2.0 * (2 * n * n * n + 5 * n * n * m + 3 * n * m * m + m * m * m / 6.0);
+}
+
+template <int N, int M>
+void BM_RiccatiBackward(benchmark::State& state) {
+    const int K = static_cast<int>(state.range(0));
+    const int n = 36, m = 12;
+    auto p = makeProblem<N, M>(K, n, m);
+    GNRiccatiSolver<N, M> solver;
+    solver.setProblem(p);
+    for (auto _ : state) {
+        solver.solve();
+        benchmark::DoNotOptimize(solver.get_lv()[0].data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["ns_per_stage"] = benchmark::Counter(
+        static_cast<double>(K) * 1e-9,
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.counters["GFLOPs"] = benchmark::Counter(flopsPerStage(n, m) * K * 1e-9,
+                                                  benchmark::Counter::kIsIterationInvariantRate);
+}
+}  // namespace
+
+BENCHMARK(BM_RiccatiBackward<36, 12>)->Name("Riccati_n36_m12/fixed")->Arg(100);
+BENCHMARK(BM_RiccatiBackward<Eigen::Dynamic, Eigen::Dynamic>)
+    ->Name("Riccati_n36_m12/dynamic")
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000);
+
+BENCHMARK_MAIN();
