@@ -42,6 +42,16 @@ std::string literal(double v) {
 
 std::string emitFunction(const ExpressionGraph& g, const std::vector<int>& outputs,
                          const std::string& name, std::size_t chunkSize) {
+    OutputLayout layout;
+    layout.size = static_cast<int>(outputs.size());
+    for (int k = 0; k < layout.size; ++k)
+        layout.index.push_back(k);
+    return emitFunction(g, outputs, name, chunkSize, layout);
+}
+
+std::string emitFunction(const ExpressionGraph& g, const std::vector<int>& outputs,
+                         const std::string& name, std::size_t chunkSize,
+                         const OutputLayout& layout) {
     checkIdentifier(name, "emitFunction");
     if (chunkSize == 0)
         throw ct::Error("emitFunction: chunkSize must be > 0");
@@ -49,6 +59,19 @@ std::string emitFunction(const ExpressionGraph& g, const std::vector<int>& outpu
     for (int out : outputs)
         if (out < 0 || static_cast<std::size_t>(out) >= n)
             throw ct::Error("emitFunction: an output is not a node of the graph");
+    if (layout.index.size() != outputs.size())
+        throw ct::Error("emitFunction: the output layout has " +
+                        std::to_string(layout.index.size()) + " positions for " +
+                        std::to_string(outputs.size()) + " outputs");
+    std::vector<char> covered(static_cast<std::size_t>(std::max(layout.size, 0)), 0);
+    for (int idx : layout.index) {
+        if (idx < 0 || idx >= layout.size)
+            throw ct::Error("emitFunction: output position " + std::to_string(idx) +
+                            " outside [0, " + std::to_string(layout.size) + ")");
+        if (covered[static_cast<std::size_t>(idx)])
+            throw ct::Error("emitFunction: two outputs at position " + std::to_string(idx));
+        covered[static_cast<std::size_t>(idx)] = 1;
+    }
 
     // Live nodes: those the outputs reach.
     std::vector<char> live(n, 0);
@@ -73,24 +96,49 @@ std::string emitFunction(const ExpressionGraph& g, const std::vector<int>& outpu
         }
     }
     const int numChunks = static_cast<int>((statements.size() + chunkSize - 1) / chunkSize);
-    // A value needs a work slot if a later chunk reads it, or if it is an output (written at the
-    // end).
-    std::vector<int> slot(n, -1);
-    int numSlots = 0;
-    auto needSlot = [&](int node) {
-        if (slot[static_cast<std::size_t>(node)] < 0)
-            slot[static_cast<std::size_t>(node)] = numSlots++;
-    };
+    // A value needs a work slot only if a later chunk reads it (outputs are stored where they are
+    // computed). The slot is free again after the last chunk that reads it, which keeps the work
+    // array, and so the cache lines it touches, small.
+    std::vector<int> lastReader(n, -1);
     for (int s : statements) {
         const Node& nd = g.node(s);
+        const int chunk = chunkOf[static_cast<std::size_t>(s)];
         for (int c : {nd.a, nd.b, nd.c})
             if (c >= 0 && chunkOf[static_cast<std::size_t>(c)] >= 0 &&
-                chunkOf[static_cast<std::size_t>(c)] != chunkOf[static_cast<std::size_t>(s)])
-                needSlot(c);
+                chunkOf[static_cast<std::size_t>(c)] != chunk)
+                lastReader[static_cast<std::size_t>(c)] = chunk;
     }
-    for (int out : outputs)
-        if (chunkOf[static_cast<std::size_t>(out)] >= 0)
-            needSlot(out);
+    std::vector<int> slot(n, -1);
+    int numSlots = 0;
+    {
+        std::vector<std::vector<int>> releasedAfter(static_cast<std::size_t>(numChunks));
+        std::vector<int> freeSlots;
+        int chunk = -1;
+        for (int s : statements) {
+            const int c = chunkOf[static_cast<std::size_t>(s)];
+            for (; chunk < c; ++chunk)
+                if (chunk >= 0)
+                    for (int sl : releasedAfter[static_cast<std::size_t>(chunk)])
+                        freeSlots.push_back(sl);
+            const int last = lastReader[static_cast<std::size_t>(s)];
+            if (last < 0)
+                continue;
+            int sl;
+            if (freeSlots.empty()) {
+                sl = numSlots++;
+            } else {
+                sl = freeSlots.back();
+                freeSlots.pop_back();
+            }
+            slot[static_cast<std::size_t>(s)] = sl;
+            releasedAfter[static_cast<std::size_t>(last)].push_back(sl);
+        }
+    }
+    // Output positions of each computed node, stored right after its statement.
+    std::vector<std::vector<int>> storeAt(n);
+    for (std::size_t k = 0; k < outputs.size(); ++k)
+        if (chunkOf[static_cast<std::size_t>(outputs[k])] >= 0)
+            storeAt[static_cast<std::size_t>(outputs[k])].push_back(layout.index[k]);
 
     auto ref = [&](int node, int chunk) -> std::string {
         const Node& nd = g.node(node);
@@ -107,8 +155,8 @@ std::string emitFunction(const ExpressionGraph& g, const std::vector<int>& outpu
     std::ostringstream os;
     for (int chunk = 0; chunk < numChunks; ++chunk) {
         os << "static void " << name << "_part" << chunk
-           << "(const double* restrict in, double* restrict w) {\n";
-        os << "  (void)in; (void)w;\n";
+           << "(const double* restrict in, double* restrict out, double* restrict w) {\n";
+        os << "  (void)in; (void)out; (void)w;\n";
         const std::size_t begin = static_cast<std::size_t>(chunk) * chunkSize;
         const std::size_t end = std::min(statements.size(), begin + chunkSize);
         for (std::size_t k = begin; k < end; ++k) {
@@ -157,17 +205,25 @@ std::string emitFunction(const ExpressionGraph& g, const std::vector<int>& outpu
                 os << "  w[" << slot[static_cast<std::size_t>(s)] << "] = " << e << ";\n";
             else
                 os << "  const double v" << s << " = " << e << ";\n";
+            for (int idx : storeAt[static_cast<std::size_t>(s)])
+                os << "  out[" << idx << "] = " << ref(s, chunk) << ";\n";
         }
         os << "}\n\n";
     }
     os << "int " << name << "_work_size(void) { return " << numSlots << "; }\n\n";
     os << "void " << name
        << "(const double* restrict in, double* restrict out, double* restrict w) {\n";
-    os << "  (void)in; (void)w;\n";
-    for (int chunk = 0; chunk < numChunks; ++chunk)
-        os << "  " << name << "_part" << chunk << "(in, w);\n";
+    os << "  (void)in; (void)out; (void)w;\n";
+    // With gaps in the layout, clear all of out first and let the stores overwrite it: one
+    // memset measured faster than zeroing only the gaps, by runs (small memsets become
+    // `rep stos`) or by single stores.
+    if (std::find(covered.begin(), covered.end(), 0) != covered.end())
+        os << "  memset(out, 0, " << layout.size << " * sizeof(double));\n";
     for (std::size_t k = 0; k < outputs.size(); ++k)
-        os << "  out[" << k << "] = " << ref(outputs[k], -1) << ";\n";
+        if (chunkOf[static_cast<std::size_t>(outputs[k])] < 0)
+            os << "  out[" << layout.index[k] << "] = " << ref(outputs[k], -1) << ";\n";
+    for (int chunk = 0; chunk < numChunks; ++chunk)
+        os << "  " << name << "_part" << chunk << "(in, out, w);\n";
     os << "}\n";
     return os.str();
 }

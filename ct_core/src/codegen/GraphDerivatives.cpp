@@ -100,43 +100,140 @@ void localPartials(ExpressionGraph& g, int i, int seed, Emit&& emit) {
     }
 }
 
-// Reverse sweep from `output`: adjoint[j] = d output / d node j, for every node j it reaches.
-std::vector<int> reverseSweep(ExpressionGraph& g, int output) {
-    std::vector<int> adjoint(static_cast<std::size_t>(output) + 1, -1);
-    adjoint[static_cast<std::size_t>(output)] = g.constant(1.0);
-    for (int i = output; i >= 0; --i) {
-        const int seed = adjoint[static_cast<std::size_t>(i)];
-        if (seed < 0 || g.isConstant(seed, 0.0))
-            continue;
-        localPartials(g, i, seed, [&](int child, int contribution) {
-            int& a = adjoint[static_cast<std::size_t>(child)];
-            a = a < 0 ? contribution : g.binary(Op::Add, a, contribution);
-        });
+// A derivative held as coef * base without forming the product. The base is a derivative formed
+// at a node with several users (or an output); coef is the sum over paths from there of products
+// of local partials, which is the same for every sweep, so the graph's sub-expression merging
+// computes it once for all of them and each sweep pays one multiplication per formed node instead
+// of one per operation. E.g. for c_i = sin(c_{i-1} + x) k + u c_{i-1} the tangent becomes
+// (cos(.) k + u) * t_{i-1}, as one would write it by hand.
+struct Scaled {
+    int coef = -1;  // < 0: structurally zero
+    int base = -1;
+};
+
+// Adds coef * base to a sum of scaled terms, merging terms with the same base.
+void addTerm(ExpressionGraph& g, std::vector<Scaled>& terms, int coef, int base) {
+    if (g.isConstant(coef, 0.0))
+        return;
+    for (Scaled& t : terms)
+        if (t.base == base) {
+            t.coef = g.binary(Op::Add, t.coef, coef);
+            return;
+        }
+    terms.push_back({coef, base});
+}
+
+// The sum of the terms as one scaled value: kept as coef * base if they share a base, else formed.
+Scaled combine(ExpressionGraph& g, const std::vector<Scaled>& terms) {
+    if (terms.empty())
+        return {};
+    if (terms.size() == 1)
+        return g.isConstant(terms[0].coef, 0.0) ? Scaled{} : terms[0];
+    int acc = -1;
+    for (const Scaled& t : terms) {
+        const int term = g.binary(Op::Mul, t.coef, t.base);
+        acc = acc < 0 ? term : g.binary(Op::Add, acc, term);
     }
-    return adjoint;
+    return {g.constant(1.0), acc};
+}
+
+int materialize(ExpressionGraph& g, const Scaled& s) {
+    return s.coef < 0 ? -1 : g.binary(Op::Mul, s.coef, s.base);
+}
+
+// Nodes whose derivative is formed rather than kept scaled: those with several users (where
+// forward tangents fan out and adjoints meet) and the given outputs.
+std::vector<char> formedNodes(const ExpressionGraph& g, const std::vector<int>& outputs,
+                              int lastNode) {
+    std::vector<int> users(static_cast<std::size_t>(lastNode) + 1, 0);
+    for (int i = 0; i <= lastNode; ++i) {
+        const Node& n = g.node(i);
+        for (int c : {n.a, n.b, n.c})
+            if (c >= 0)
+                ++users[static_cast<std::size_t>(c)];
+    }
+    std::vector<char> formed(users.size(), 0);
+    for (std::size_t i = 0; i < users.size(); ++i)
+        formed[i] = users[i] > 1;
+    for (int out : outputs)
+        formed[static_cast<std::size_t>(out)] = 1;
+    return formed;
 }
 
 // Forward sweep for `input`: tangent[j] = d node j / d input, for nodes that depend on it.
-std::vector<int> forwardSweep(ExpressionGraph& g, int input, int lastNode) {
-    std::vector<int> tangent(static_cast<std::size_t>(lastNode) + 1, -1);
-    tangent[static_cast<std::size_t>(input)] = g.constant(1.0);
+std::vector<Scaled> forwardSweep(ExpressionGraph& g, int input, int lastNode,
+                                 const std::vector<char>& formed) {
+    std::vector<Scaled> tangent(static_cast<std::size_t>(lastNode) + 1);
+    const int one = g.constant(1.0);
+    tangent[static_cast<std::size_t>(input)] = {one, one};
+    std::vector<Scaled> terms;
     for (int i = 0; i <= lastNode; ++i) {
         const Node n = g.node(i);
         if (n.op == Op::Input || n.op == Op::Constant)
             continue;
         // d node_i = sum over operands of (partial * tangent of operand): reuse localPartials with
         // a unit seed, then weight each contribution by the operand's tangent.
-        int acc = -1;
-        localPartials(g, i, g.constant(1.0), [&](int child, int partial) {
-            const int t = tangent[static_cast<std::size_t>(child)];
-            if (t < 0)
-                return;
-            const int term = g.binary(Op::Mul, partial, t);
-            acc = acc < 0 ? term : g.binary(Op::Add, acc, term);
+        terms.clear();
+        localPartials(g, i, one, [&](int child, int partial) {
+            const Scaled& t = tangent[static_cast<std::size_t>(child)];
+            if (t.coef >= 0)
+                addTerm(g, terms, g.binary(Op::Mul, partial, t.coef), t.base);
         });
-        tangent[static_cast<std::size_t>(i)] = acc;
+        Scaled t = combine(g, terms);
+        if (t.coef >= 0 && formed[static_cast<std::size_t>(i)])
+            t = {one, materialize(g, t)};
+        tangent[static_cast<std::size_t>(i)] = t;
     }
     return tangent;
+}
+
+// Reverse sweep from `output`: adjoint[j] = d output / d input j for the inputs it reaches (the
+// first nodes of the graph); -1 elsewhere.
+std::vector<int> reverseSweep(ExpressionGraph& g, int output, const std::vector<char>& formed) {
+    std::vector<int> adjoint(static_cast<std::size_t>(output) + 1, -1);
+    std::vector<std::vector<Scaled>> pending(static_cast<std::size_t>(output) + 1);
+    const int one = g.constant(1.0);
+    pending[static_cast<std::size_t>(output)].push_back({one, one});
+    for (int i = output; i >= 0; --i) {
+        std::vector<Scaled>& terms = pending[static_cast<std::size_t>(i)];
+        if (terms.empty())
+            continue;
+        Scaled a = combine(g, terms);
+        std::vector<Scaled>().swap(terms);
+        if (a.coef < 0)
+            continue;
+        if (g.node(i).op == Op::Input) {
+            adjoint[static_cast<std::size_t>(i)] = materialize(g, a);
+            continue;
+        }
+        if (formed[static_cast<std::size_t>(i)])
+            a = {one, materialize(g, a)};
+        localPartials(g, i, one, [&](int child, int partial) {
+            addTerm(g, pending[static_cast<std::size_t>(child)], g.binary(Op::Mul, partial, a.coef),
+                    a.base);
+        });
+    }
+    return adjoint;
+}
+
+// Operation nodes that evaluating `nodes` runs (what the emitted code contains).
+std::size_t liveOperations(const ExpressionGraph& g, const std::vector<int>& nodes) {
+    std::vector<char> live(g.size(), 0);
+    for (int n : nodes)
+        live[static_cast<std::size_t>(n)] = 1;
+    std::size_t count = 0;
+    for (std::size_t i = g.size(); i-- > 0;) {
+        if (!live[i])
+            continue;
+        const Node& n = g.node(static_cast<int>(i));
+        if (n.op == Op::Input || n.op == Op::Constant)
+            continue;
+        ++count;
+        for (int c : {n.a, n.b, n.c})
+            if (c >= 0)
+                live[static_cast<std::size_t>(c)] = 1;
+    }
+    return count;
 }
 
 bool isStructuralZero(const ExpressionGraph& g, int node) {
@@ -155,13 +252,27 @@ SparseNodes buildJacobian(ExpressionGraph& g, const std::vector<int>& outputs, i
     for (int out : outputs)
         if (out < 0 || static_cast<std::size_t>(out) >= g.size())
             throw ct::Error("buildJacobian: an output is not a node of the graph");
-    if (mode == DifferentiationMode::Auto)
-        mode = outputs.size() < static_cast<std::size_t>(numInputs) ? DifferentiationMode::Reverse
-                                                                    : DifferentiationMode::Forward;
+    if (mode == DifferentiationMode::Auto) {
+        // Which mode is cheaper depends on the function's structure more than on its shape
+        // (forward wins on the 36-output, 48-input chain), so build both and keep the smaller.
+        ExpressionGraph reverseGraph = g;
+        SparseNodes reverse =
+            buildJacobian(reverseGraph, outputs, numInputs, DifferentiationMode::Reverse);
+        SparseNodes forward = buildJacobian(g, outputs, numInputs, DifferentiationMode::Forward);
+        if (liveOperations(reverseGraph, reverse.nodes) < liveOperations(g, forward.nodes)) {
+            g = std::move(reverseGraph);
+            return reverse;
+        }
+        return forward;
+    }
     SparseNodes J;
     if (mode == DifferentiationMode::Reverse) {
+        int last = -1;
+        for (int out : outputs)
+            last = std::max(last, out);
+        const std::vector<char> formed = formedNodes(g, {}, last);
         for (std::size_t k = 0; k < outputs.size(); ++k) {
-            const std::vector<int> adjoint = reverseSweep(g, outputs[k]);
+            const std::vector<int> adjoint = reverseSweep(g, outputs[k], formed);
             for (int i = 0; i < numInputs && static_cast<std::size_t>(i) < adjoint.size(); ++i) {
                 if (isStructuralZero(g, adjoint[static_cast<std::size_t>(i)]))
                     continue;
@@ -174,14 +285,19 @@ SparseNodes buildJacobian(ExpressionGraph& g, const std::vector<int>& outputs, i
         int last = -1;
         for (int out : outputs)
             last = std::max(last, out);
+        // Column by column, so that each sweep's nodes come together in the graph.
+        const std::vector<char> formed = formedNodes(g, outputs, last);
         std::vector<std::vector<int>> columns(static_cast<std::size_t>(numInputs));
-        for (int i = 0; i < numInputs; ++i)
-            columns[static_cast<std::size_t>(i)] = forwardSweep(g, i, last);
+        for (int i = 0; i < numInputs; ++i) {
+            const std::vector<Scaled> tangent = forwardSweep(g, i, last, formed);
+            for (int out : outputs)
+                columns[static_cast<std::size_t>(i)].push_back(
+                    materialize(g, tangent[static_cast<std::size_t>(out)]));
+        }
         // Emit row-major, like the reverse sweep, so both modes order entries alike.
         for (std::size_t k = 0; k < outputs.size(); ++k)
             for (int i = 0; i < numInputs; ++i) {
-                const int t =
-                    columns[static_cast<std::size_t>(i)][static_cast<std::size_t>(outputs[k])];
+                const int t = columns[static_cast<std::size_t>(i)][k];
                 if (isStructuralZero(g, t))
                     continue;
                 J.rows.push_back(static_cast<int>(k));
@@ -203,7 +319,7 @@ SparseNodes buildHessian(ExpressionGraph& g, const std::vector<int>& outputs,
     for (std::size_t k = 0; k < outputs.size(); ++k)
         weighted = g.binary(Op::Add, weighted, g.binary(Op::Mul, weights[k], outputs[k]));
     // The gradient of the weighted sum, then its Jacobian: forward over reverse on the graph.
-    const std::vector<int> adjoint = reverseSweep(g, weighted);
+    const std::vector<int> adjoint = reverseSweep(g, weighted, formedNodes(g, {}, weighted));
     std::vector<int> gradient(static_cast<std::size_t>(numInputs));
     for (int i = 0; i < numInputs; ++i) {
         const int a = static_cast<std::size_t>(i) < adjoint.size()

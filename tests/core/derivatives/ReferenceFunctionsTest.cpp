@@ -1,8 +1,12 @@
 // The three engines agree on a rotation-heavy 12-state quadrotor and a 36-state function with long
-// dependency chains: AD and generated code to 1e-12, central differences to 1e-6.
+// dependency chains: AD and generated code to 1e-12, central differences to 1e-6. AD and compiled
+// code are also checked against Jacobians written by hand, at random points.
 #include <ct/core/core.h>
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "AnalyticJacobians.h"
 #include "ReferenceFunctions.h"
 
 using namespace ct::core;
@@ -49,4 +53,49 @@ TEST(ReferenceFunctions, QuadrotorEnginesAgree) {
 
 TEST(ReferenceFunctions, LongChainEnginesAgree) {
     checkEngines<48, 36, ct_test::LongChain>("ct_test_long_chain", false);
+}
+
+namespace {
+// Random points with a fixed seed; thrust (input 12) near hover so the quadrotor is in its usual
+// regime, the rest in [-1, 1] (away from the pitch singularity at +-pi/2).
+template <int IN>
+std::vector<Eigen::Matrix<double, IN, 1>> randomPoints(int count) {
+    std::mt19937 rng(20240613);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    std::vector<Eigen::Matrix<double, IN, 1>> points(static_cast<std::size_t>(count));
+    for (auto& x : points) {
+        for (int i = 0; i < IN; ++i)
+            x(i) = uniform(rng);
+        x(12) += 9.81;
+    }
+    return points;
+}
+
+template <int IN, int OUT, typename F, typename Analytic>
+void checkAgainstAnalytic(const char* name) {
+    DerivativesAD<IN, OUT> ad(F{});
+    DerivativesCodegen<IN, OUT> cg(F{}, IN, OUT, codegen::DifferentiationMode::Auto, false);
+    cg.compileJIT(name, testSettings());
+    ASSERT_TRUE(cg.isCompiled());
+    Eigen::Matrix<double, OUT, IN> J;
+    int index = 0;
+    for (const auto& x : randomPoints<IN>(20)) {
+        Analytic{}(x, J);
+        EXPECT_LT((ad.jacobian(x) - J).cwiseAbs().maxCoeff(), 1e-12)
+            << name << " AD, point " << index;
+        EXPECT_LT((cg.jacobian(x) - J).cwiseAbs().maxCoeff(), 1e-12)
+            << name << " compiled, point " << index;
+        ++index;
+    }
+}
+}  // namespace
+
+TEST(ReferenceFunctions, QuadrotorMatchesHandWrittenJacobian) {
+    checkAgainstAnalytic<16, 12, ct_test::Quadrotor, ct_test::QuadrotorJacobian>(
+        "ct_test_quadrotor_analytic");
+}
+
+TEST(ReferenceFunctions, LongChainMatchesHandWrittenJacobian) {
+    checkAgainstAnalytic<48, 36, ct_test::LongChain, ct_test::LongChainJacobian>(
+        "ct_test_long_chain_analytic");
 }

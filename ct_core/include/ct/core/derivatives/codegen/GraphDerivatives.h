@@ -9,7 +9,7 @@ namespace core {
 namespace codegen {
 
 //! How buildJacobian sweeps the graph: forward (one sweep per input), reverse (one per output),
-//! or Auto, which tries both and keeps the one that adds fewer nodes.
+//! or Auto, which builds both and keeps the one whose Jacobian takes fewer operations.
 enum class DifferentiationMode { Auto, Forward, Reverse };
 
 /**
@@ -25,6 +25,8 @@ struct SparseNodes {
  * @brief Adds to `graph` the nodes of J = d outputs / d inputs (inputs 0..numInputs-1 of the
  * graph), by symbolic forward or reverse accumulation on the graph itself; the new nodes reuse
  * existing ones (common sub-expressions) and only structurally non-zero entries are built.
+ * Products of local partials are shared by all sweeps; a sweep forms its own derivative only at
+ * nodes where paths branch or join, so a chain step costs about one multiplication per entry.
  *
  * Usage: `SparseNodes J = buildJacobian(g, outputs, g.numInputs());`
  */
