@@ -2,6 +2,7 @@ find_package(LAPACK REQUIRED)
 
 add_library(ct_optcon
   src/Instantiations.cpp
+  src/common/ConfigFile.cpp
   src/lqr/OrderedSchur.cpp
   src/nloc/NLOptConSettings.cpp
   src/nloc/SolverStatus.cpp)

@@ -1,8 +1,7 @@
 #include <ct/core/common/Error.h>
+#include <ct/optcon/common/ConfigFile.h>
 #include <ct/optcon/nloc/NLOptConSettings.h>
 
-#include <boost/property_tree/info_parser.hpp>
-#include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
 #include <algorithm>
@@ -25,28 +24,6 @@ std::string lower(std::string s) {
     std::transform(s.begin(), s.end(), s.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return s;
-}
-
-// Reads a file as INFO, or as JSON when it ends in .json; errors name the file and the line.
-ptree readTree(const std::string& filename) {
-    std::ifstream probe(filename);
-    if (!probe)
-        throw ct::Error("cannot open settings file '" + filename + "'");
-    ptree tree;
-    const bool json =
-        filename.size() >= 5 && lower(filename.substr(filename.size() - 5)) == ".json";
-    try {
-        if (json)
-            boost::property_tree::read_json(filename, tree);
-        else
-            boost::property_tree::read_info(filename, tree);
-    } catch (const boost::property_tree::file_parser_error& e) {
-        std::ostringstream os;
-        os << "malformed settings file '" << filename << "' at line " << e.line() << ": "
-           << e.message();
-        throw ct::Error(os.str());
-    }
-    return tree;
 }
 
 class Reader {
@@ -205,7 +182,7 @@ void NLOptConSettings::validate() const {
 }
 
 void NLOptConSettings::load(const std::string& filename, bool verbose, const std::string& ns) {
-    const ptree tree = readTree(filename);
+    const ptree tree = readConfigFile(filename);
     const auto block = tree.get_child_optional(ns);
     if (!block)
         throw ct::Error("settings file '" + filename + "': no block named '" + ns + "'");

@@ -12,6 +12,7 @@
 #include <ct/optcon/costfunction/activation/SingleActivation.h>
 #include <ct/optcon/costfunction/term/TermLinear.h>
 #include <ct/optcon/costfunction/term/TermMixed.h>
+#include <ct/optcon/costfunction/term/TermQuadMult.h>
 #include <ct/optcon/costfunction/term/TermQuadTracking.h>
 #include <ct/optcon/costfunction/term/TermQuadratic.h>
 #include <ct/optcon/costfunction/term/TermSmoothAbs.h>
@@ -37,6 +38,8 @@ std::vector<std::shared_ptr<TermBase<3, 2>>> allTerms() {
     terms.push_back(
         std::make_shared<TermQuadratic<3, 2>>(Q, R, Vec3(0.1, -0.2, 0.3), Vec2(0.5, -0.5)));
     terms.push_back(std::make_shared<TermMixed<3, 2>>(P));
+    terms.push_back(
+        std::make_shared<TermQuadMult<3, 2>>(Q, R, Vec3(0.2, 0.1, 0.0), Vec2(0.1, 0.3)));
     terms.push_back(std::make_shared<TermLinear<3, 2>>(Vec3(1, -2, 0.5), Vec2(0.3, 0.7), 1.5));
     ct::core::StateVectorArray<3> xs = {Vec3(0, 0, 0), Vec3(1, 2, 3)};
     ct::core::ControlVectorArray<2> us = {Vec2(0, 0), Vec2(-1, 1)};

@@ -14,6 +14,7 @@
 #include "costfunction/activation/SingleActivation.h"
 #include "costfunction/term/TermLinear.h"
 #include "costfunction/term/TermMixed.h"
+#include "costfunction/term/TermQuadMult.h"
 #include "costfunction/term/TermQuadTracking.h"
 #include "costfunction/term/TermQuadratic.h"
 #include "costfunction/term/TermSmoothAbs.h"

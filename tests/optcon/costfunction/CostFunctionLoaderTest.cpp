@@ -1,0 +1,148 @@
+// Cost functions from INFO and JSON files: the original toolbox's term blocks load with the
+// values written in them, and every mistake names the file, the block and the key.
+#include <gtest/gtest.h>
+
+#include <ct/optcon/costfunction/CostFunctionAnalytical.h>
+#include <unistd.h>
+#include <fstream>
+
+using namespace ct::optcon;
+
+namespace {
+std::string writeFile(const std::string& name, const std::string& text) {
+    char tmpl[] = "/tmp/ct-cost-file-XXXXXX";
+    const std::string path = std::string(::mkdtemp(tmpl)) + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+}
+std::string errorOf(const std::string& text) {
+    try {
+        CostFunctionAnalytical<2, 1> cost(writeFile("cost.info", text));
+    } catch (const ct::Error& e) {
+        return e.what();
+    }
+    return "";
+}
+const char* kFile = R"(
+term0
+{
+    name "stage cost"
+    kind "quadratic"
+    type 0
+    weights
+    {
+        Q
+        {
+            scaling 2.0
+            (0,0) 1.0
+            (1,1) 0.5
+        }
+        R
+        {
+            (0,0) 0.1
+        }
+        x_des
+        {
+            (0,0) 3.14
+        }
+    }
+}
+term1
+{
+    kind "quadratic"
+    type 1
+    weights
+    {
+        Q
+        {
+            (0,0) 100.0
+            (1,1) 10.0
+        }
+        R
+        {
+        }
+    }
+}
+term2
+{
+    name "late push"
+    kind "linear"
+    type 0
+    weights
+    {
+        a
+        {
+            (1,0) 2.0
+        }
+        b
+        {
+            (0,0) -1.0
+        }
+        c 0.5
+    }
+    time_activation
+    {
+        kind single
+        t_on 1.0
+        t_off 2.0
+    }
+}
+)";
+}  // namespace
+
+TEST(CostFunctionLoader, LoadsTermsWithTheirWeightsAndActivations) {
+    CostFunctionAnalytical<2, 1> cost(writeFile("cost.info", kFile));
+    ASSERT_EQ(cost.intermediateTerms().size(), 2u);
+    ASSERT_EQ(cost.finalTerms().size(), 1u);
+    EXPECT_EQ(cost.intermediateTerms()[0]->name(), "stage cost");
+    EXPECT_EQ(cost.finalTerms()[0]->name(), "term1");
+    const Eigen::Vector2d x(1.0, 2.0);
+    const Eigen::Matrix<double, 1, 1> u = Eigen::Matrix<double, 1, 1>::Constant(3.0);
+    // Stage cost: 2 * (1 (x0 - 3.14)^2 + 0.5 x1^2) + 0.1 u^2; the linear term is off at t = 0.5.
+    cost.setCurrentStateAndControl(x, u, 0.5);
+    const double quadratic = 2.0 * ((1.0 - 3.14) * (1.0 - 3.14) + 0.5 * 4.0) + 0.1 * 9.0;
+    EXPECT_NEAR(cost.evaluateIntermediate(), quadratic, 1e-12);
+    // ... and on at t = 1.5: + 2 x1 - u + 0.5.
+    cost.setCurrentStateAndControl(x, u, 1.5);
+    EXPECT_NEAR(cost.evaluateIntermediate(), quadratic + 4.0 - 3.0 + 0.5, 1e-12);
+    EXPECT_NEAR(cost.evaluateTerminal(), 100.0 + 40.0, 1e-12);
+}
+
+TEST(CostFunctionLoader, LoadsJson) {
+    const std::string json =
+        R"json({"term0": {"kind": "mixed", "type": "0", "weights": {"P": {"(0,1)": "0.5"}}}})json";
+    CostFunctionAnalytical<2, 1> cost(writeFile("cost.json", json));
+    cost.setCurrentStateAndControl(Eigen::Vector2d(1.0, 4.0),
+                                   Eigen::Matrix<double, 1, 1>::Constant(2.0));
+    EXPECT_NEAR(cost.evaluateIntermediate(), 2.0 * 0.5 * 4.0, 1e-12);
+}
+
+TEST(CostFunctionLoader, ErrorsNameTheFileTheBlockAndTheKey) {
+    const std::string quad = "term0\n{\n kind quadratic\n type 0\n weights\n {\n";
+    std::string e = errorOf(quad + "  Q\n  {\n   (0,0) -1.0\n  }\n  R\n  {\n  }\n }\n}\n");
+    EXPECT_NE(e.find("cost.info"), std::string::npos) << e;
+    EXPECT_NE(e.find("term0"), std::string::npos) << e;
+    EXPECT_NE(e.find("semi-definite"), std::string::npos) << e;  // Q not PSD
+    e = errorOf(quad + "  Q\n  {\n   (2,0) 1.0\n  }\n  R\n  {\n  }\n }\n}\n");
+    EXPECT_NE(e.find("weights.Q"), std::string::npos) << e;
+    EXPECT_NE(e.find("outside the 2 x 2"), std::string::npos) << e;
+    e = errorOf(quad + "  Q\n  {\n   (0,0) 1.0\n  }\n }\n}\n");
+    EXPECT_NE(e.find("'weights.R': missing required key"), std::string::npos) << e;
+    e = errorOf(quad + "  Q\n  {\n  }\n  R\n  {\n  }\n  S\n  {\n  }\n }\n}\n");
+    EXPECT_NE(e.find("'weights.S': unknown key"), std::string::npos) << e;
+    e = errorOf("term0\n{\n kind quadratic\n weights\n {\n }\n}\n");
+    EXPECT_NE(e.find("'type': missing required key"), std::string::npos) << e;
+    e = errorOf("term0\n{\n kind cubic\n type 0\n weights\n {\n }\n}\n");
+    EXPECT_NE(e.find("unknown kind 'cubic'"), std::string::npos) << e;
+    e = errorOf("term0\n{\n kind linear\n type 2\n weights\n {\n }\n}\n");
+    EXPECT_NE(e.find("'type'"), std::string::npos) << e;
+    e = errorOf("term0\n{\n kind linear\n type 0\n colour red\n weights\n {\n }\n}\n");
+    EXPECT_NE(e.find("'colour': unknown key"), std::string::npos) << e;
+    e = errorOf(quad + "  Q\n  {\n   (0,0) lots\n  }\n  R\n  {\n  }\n }\n}\n");
+    EXPECT_NE(e.find("'lots'"), std::string::npos) << e;
+    e = errorOf("nothing 1\n");
+    EXPECT_NE(e.find("no 'termN' blocks"), std::string::npos) << e;
+    e = errorOf("term0\n{\n kind linear\n");
+    EXPECT_NE(e.find("malformed"), std::string::npos) << e;
+    EXPECT_THROW((CostFunctionAnalytical<2, 1>("/nonexistent/cost.info")), ct::Error);
+}
