@@ -1,6 +1,8 @@
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
 
 namespace ct {
 namespace optcon {

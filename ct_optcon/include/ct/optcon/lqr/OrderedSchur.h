@@ -12,5 +12,13 @@ namespace optcon {
  */
 int orderedRealSchur(const Eigen::MatrixXd& M, Eigen::MatrixXd& U);
 
+/**
+ * @brief The stabilising solution P of A'P + PA - P G P + Q = 0 (G = B R^-1 B') from the
+ * Hamiltonian [A, -G; -Q, -A']: its ordered Schur form (iterative = false) or its matrix sign
+ * function (iterative = true); throws a ct::Error when none exists. Used by CARE.
+ */
+void solveCAREHamiltonian(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G,
+                          const Eigen::MatrixXd& Q, bool iterative, Eigen::MatrixXd& P);
+
 }  // namespace optcon
 }  // namespace ct
