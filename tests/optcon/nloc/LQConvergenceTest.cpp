@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <ct/core/systems/LTISystem.h>
-#include <ct/optcon/optcon.h>
 
 #include "../lq/DenseKKT.h"
+#include "TestProblems.h"
 
 using namespace ct::optcon;
 

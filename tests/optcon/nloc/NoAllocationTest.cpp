@@ -8,6 +8,10 @@
 
 #include "TestProblems.h"
 
+// GCC pairs the replaced operator new with its own delete when inlining and then flags our free()
+// of memory that our operator new took from malloc: a false positive for this replacement.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
@@ -42,14 +46,9 @@ namespace {
 long allocationsDuringIterations(NLOptConSettings settings) {
     constexpr double dt = 0.05;
     constexpr int K = 40;
-    ContinuousOptConProblem<2, 1> problem(
-        K * dt, Eigen::Vector2d::Zero(), std::make_shared<ct_test::Pendulum<>>(),
-        ct_test::pendulumCost<2, 1>(), std::make_shared<ct_test::PendulumLinear<>>());
+    const auto problem = ct_test::pendulumProblem(K * dt);
     NLOptConSolver<2, 1> solver(problem, settings);
-    ct::core::StateVectorArray<2> x(K + 1, Eigen::Vector2d::Zero());
-    ct::core::ControlVectorArray<1> u(K, Eigen::Matrix<double, 1, 1>::Zero());
-    ct::core::FeedbackArray<2, 1> L(K, Eigen::Matrix<double, 1, 2>::Zero());
-    solver.setInitialGuess(ct::core::StateFeedbackController<2, 1>(x, u, L, dt));
+    solver.setInitialGuess(ct_test::pendulumGuess(K, dt, false));
     solver.runIteration();  // warm-up
     g_allocations = 0;
     g_counting = true;

@@ -7,6 +7,10 @@
 
 #include "../../core/derivatives/ReferenceFunctions.h"
 
+// Compiled once in SolverInstantiations*.cpp (the ct_optcon_test_pendulum and _support libraries).
+extern template class ct::optcon::NLOptConSolver<2, 1>;
+extern template class ct::optcon::NLOptConSolver<12, 4>;
+
 namespace ct_test {
 
 //! A damped pendulum, theta = 0 hanging down: theta'' = -g/l sin(theta) - d theta' + u/(m l^2).
@@ -129,6 +133,25 @@ std::shared_ptr<ct::optcon::CostFunctionAnalytical<N, M>> pendulumCost() {
     cost->addFinalTerm(std::make_shared<TermQuadratic<N, M>>(
         Qf, Eigen::Matrix<double, M, M>::Zero(1, 1), xT, u0, "final"));
     return cost;
+}
+
+//! The swing-up from hanging (x0 = 0) over tf seconds, with analytic Jacobians.
+inline ct::optcon::ContinuousOptConProblem<2, 1> pendulumProblem(double tf) {
+    return ct::optcon::ContinuousOptConProblem<2, 1>(
+        tf, Eigen::Vector2d::Zero(), std::make_shared<Pendulum<>>(), pendulumCost<2, 1>(),
+        std::make_shared<PendulumLinear<>>());
+}
+
+//! Zero controls and gains; states zero, or (gaps = true) interpolated from 0 to pi, which is
+//! not a rollout, so that GNMS starts with gaps.
+inline ct::core::StateFeedbackController<2, 1> pendulumGuess(int K, double dt, bool gaps) {
+    ct::core::StateVectorArray<2> x(K + 1, Eigen::Vector2d::Zero());
+    if (gaps)
+        for (int k = 0; k <= K; ++k)
+            x[k] << M_PI * k / K, 0.0;
+    ct::core::ControlVectorArray<1> u(K, Eigen::Matrix<double, 1, 1>::Zero());
+    ct::core::FeedbackArray<2, 1> L(K, Eigen::Matrix<double, 1, 2>::Zero());
+    return ct::core::StateFeedbackController<2, 1>(x, u, L, dt);
 }
 
 //! Tight settings: exact sensitivities of RK4, no regularisation, Armijo line search.
