@@ -8,7 +8,8 @@ set(OPTCON_TESTS
   nloc/NLOptConSettingsTest
   nloc/NoAllocationTest
   nloc/QuadrotorTest
-  nloc/GoldenLogTest)
+  nloc/GoldenLogTest
+  nloc/FailureTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.
 add_library(ct_optcon_test_pendulum STATIC nloc/SolverInstantiations.cpp)
 target_link_libraries(ct_optcon_test_pendulum PUBLIC ct::optcon)
