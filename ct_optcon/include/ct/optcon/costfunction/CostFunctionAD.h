@@ -21,7 +21,8 @@ namespace optcon {
  * The traced inputs are z = [x, u, p, a]: the terms' time-varying parameters p(t) (references)
  * and activations a(t) are inputs, so changing them needs no recompilation; a changed weight
  * matrix or a new term re-traces on the next use. Until compileJIT() the graph is interpreted
- * (same numbers, slower). Clones share the compiled code.
+ * (same numbers, slower). Clones share the compiled code; compile before making clones for
+ * other threads (compiling while clones evaluate is not supported).
  * Usage: `CostFunctionAD<12, 4> cost; cost.addIntermediateTerm(term);
  * cost.compileJIT("quad_cost");`
  */
@@ -182,11 +183,14 @@ private:
                         const core::codegen::JitSettings& settings) {
         const std::string src =
             "#include <math.h>\n\n" + core::codegen::emitFunction(*s.graph, s.nodes, name);
-        s.library = core::codegen::JitCompiler::compile(name, src, settings);
-        s.fn = reinterpret_cast<Fn>(s.library->symbol(name));
+        auto library = core::codegen::JitCompiler::compile(name, src, settings);
+        const Fn fn = reinterpret_cast<Fn>(library->symbol(name));
         using SizeFn = int (*)();
-        const int work = reinterpret_cast<SizeFn>(s.library->symbol(name + "_work_size"))();
+        const int work = reinterpret_cast<SizeFn>(library->symbol(name + "_work_size"))();
+        // The function pointer is published last, with everything it needs already in place.
         s.workSize = static_cast<std::size_t>(std::max(work, 1));
+        s.library = library;
+        s.fn = fn;
     }
 
     std::shared_ptr<Traced> intermediateSum_, finalSum_;

@@ -4,6 +4,8 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../common/ConfigFile.h"
 #include "CostFunctionQuadratic.h"
@@ -44,6 +46,8 @@ void loadCostFunctionTerms(const std::string& filename,
     const int n = cost.stateDim(), m = cost.controlDim();
     const ptree tree = readConfigFile(filename);
     int loaded = 0;
+    // Terms are added only after every block parsed, so that a bad file changes nothing.
+    std::vector<std::pair<TermPtr, bool>> parsed;
     for (const auto& top : tree) {
         const std::string block = top.first;
         if (block.compare(0, 4, "term") != 0)
@@ -173,10 +177,7 @@ void loadCostFunctionTerms(const std::string& filename,
                 throw fail("time_activation", msg);
             }
         }
-        if (typeText == "0")
-            cost.addIntermediateTerm(term);
-        else
-            cost.addFinalTerm(term);
+        parsed.emplace_back(term, typeText == "0");
         ++loaded;
         if (verbose)
             std::cout << "cost file '" << filename << "': loaded " << kind << " term '" << name
@@ -184,6 +185,12 @@ void loadCostFunctionTerms(const std::string& filename,
     }
     if (loaded == 0)
         throw ct::Error("cost file '" + filename + "': no 'termN' blocks found");
+    for (const auto& [term, intermediate] : parsed) {
+        if (intermediate)
+            cost.addIntermediateTerm(term);
+        else
+            cost.addFinalTerm(term);
+    }
 }
 
 }  // namespace optcon

@@ -41,24 +41,22 @@ NLOptConSolver<N, M>::~NLOptConSolver() = default;
 template <int N, int M>
 void NLOptConSolver<N, M>::configure(const NLOptConSettings& settings) {
     settings.validate();
+    checkSettingsFit(problem_.getTimeHorizon(), settings);  // before anything changes
     settings_ = settings;
     build();
 }
 
 template <int N, int M>
-void NLOptConSolver<N, M>::build() {
-    problem_.verify();
-    const double tf = problem_.getTimeHorizon();
-    K_ = static_cast<int>(std::lround(tf / settings_.dt));
-    if (K_ < 1 || std::abs(K_ * settings_.dt - tf) > 1e-9 * std::max(1.0, tf)) {
+int NLOptConSolver<N, M>::checkSettingsFit(double tf, const NLOptConSettings& s) {
+    const int K = static_cast<int>(std::lround(tf / s.dt));
+    if (K < 1 || std::abs(K * s.dt - tf) > 1e-9 * std::max(1.0, tf)) {
         std::ostringstream os;
         os << "NLOptConSolver: the time horizon " << tf << " is not a positive multiple of dt "
-           << settings_.dt;
+           << s.dt;
         throw ct::Error(os.str());
     }
-    shotLength_ = std::min(settings_.shotLength(K_), K_);
-    if (settings_.useSensitivityIntegrator) {
-        const auto t = settings_.integrator;
+    if (s.useSensitivityIntegrator) {
+        const auto t = s.integrator;
         if (t != core::EULER && t != core::EULERCT && t != core::RK4 && t != core::RK4CT &&
             t != core::EULER_SYM)
             throw ct::Error(
@@ -66,6 +64,15 @@ void NLOptConSolver<N, M>::build() {
                 "EULER, EULERCT, RK4, RK4CT and EULER_SYM, not " +
                 core::toString(t));
     }
+    return K;
+}
+
+template <int N, int M>
+void NLOptConSolver<N, M>::build() {
+    initialized_ = prepared_ = false;  // until the new workspaces exist and a guess is set
+    problem_.verify();
+    K_ = checkSettingsFit(problem_.getTimeHorizon(), settings_);
+    shotLength_ = std::min(settings_.shotLength(K_), K_);
     const int n = problem_.stateDim(), m = problem_.controlDim();
 
     workers_.clear();
@@ -302,7 +309,14 @@ void NLOptConSolver<N, M>::prepareIteration() {
         throw ct::Error("NLOptConSolver: no initial guess (call setInitialGuess first)");
     const auto t0 = std::chrono::steady_clock::now();
     auto stage = [&](int k, int t) { linearizeStage(*workers_[static_cast<std::size_t>(t)], k); };
-    pool_->run(K_ + 1, stage);
+    try {
+        pool_->run(K_ + 1, stage);
+    } catch (const ct::Error& e) {
+        lastError_ = std::string("linearisation failed: ") + e.what();
+        status_ = SolverStatus::NON_FINITE;
+        prepared_ = false;
+        throw;
+    }
     const auto t1 = std::chrono::steady_clock::now();
     current_ = IterationRecord();
     current_.timeLinearization = nloc_detail::seconds(t0, t1);
@@ -335,9 +349,13 @@ bool NLOptConSolver<N, M>::finishIteration() {
     const auto& du = riccati_.getSolutionControl();
     double dmerit = 0.0;
     bool finite = true;
+    // A new initial state is taken in full at every step size, so dx_0 is not part of the
+    // directional derivative along alpha.
+    const bool x0Changed = (problem_.getInitialState() - x_[0]).cwiseAbs().maxCoeff() > 0.0;
     for (int k = 0; k <= K_; ++k) {
         finite = finite && dx[k].allFinite();
-        dmerit += lq_->qv_[k].dot(dx[k]);
+        if (k > 0 || !x0Changed)
+            dmerit += lq_->qv_[k].dot(dx[k]);
         if (k < K_) {
             finite = finite && du[k].allFinite();
             dmerit += lq_->rv_[k].dot(du[k]);
@@ -352,16 +370,21 @@ bool NLOptConSolver<N, M>::finishIteration() {
     if (!finite || !std::isfinite(dmerit)) {
         status_ = SolverStatus::NON_FINITE;
         lastError_ = "the LQ step is not finite";
-        current_.cost = cost_;
-        current_.merit = getMerit();
-        current_.defectNorm = defectNorm_;
-        records_.push_back(current_);
+        record();
         return false;
     }
 
     const auto& ls = settings_.lineSearchSettings;
     using TYPE = LineSearchSettings::TYPE;
-    const double merit0 = getMerit();
+    // The baseline: the current iterate, or, after a change of the initial state, the current
+    // policy rolled out from the new one (alpha = 0), which every candidate must beat.
+    double merit0 = getMerit();
+    bool baselineFromNewStart = false;
+    if (x0Changed && rolloutCandidate(0.0, true)) {
+        double dn = 0.0;
+        merit0 = candidateCostAndDefects(dn) + rho * dn;
+        baselineFromNewStart = true;
+    }
     double alpha = ls.alpha_0, meritNew = merit0, firstMerit = merit0;
     bool accepted = false, anyFinite = false;
     int steps = 0;
@@ -434,17 +457,27 @@ bool NLOptConSolver<N, M>::finishIteration() {
         if (status_ == SolverStatus::LINE_SEARCH_FAILED)
             lastError_ = "no step size decreased the merit function";
     }
-    current_.cost = cost_;
-    current_.merit = getMerit();
-    current_.defectNorm = defectNorm_;
-    if (records_.size() == records_.capacity())
-        records_.erase(records_.begin());
-    records_.push_back(current_);
+    if (!accepted && baselineFromNewStart && rolloutCandidate(0.0, true)) {
+        // Move onto the new initial state anyway, so that the next iteration starts from it.
+        acceptCandidate();
+    }
+    record();
     if (settings_.debugPrint)
         std::cout << "NLOptConSolver iteration " << iteration_ << ": cost " << cost_ << ", defects "
                   << defectNorm_ << ", alpha " << current_.alpha << ", " << toString(status_)
                   << "\n";
     return status_ == SolverStatus::ITERATING;
+}
+
+template <int N, int M>
+void NLOptConSolver<N, M>::record() {
+    current_.cost = cost_;
+    current_.merit = getMerit();
+    current_.defectNorm = defectNorm_;
+    // A bounded log: the oldest record goes, so that long MPC runs never reallocate.
+    if (records_.size() == records_.capacity())
+        records_.erase(records_.begin());
+    records_.push_back(current_);
 }
 
 template <int N, int M>
@@ -514,6 +547,10 @@ std::string NLOptConSolver<N, M>::summary() const {
 
 template <int N, int M>
 void NLOptConSolver<N, M>::changeTimeHorizon(double tf) {
+    if (!(tf > 0.0) || !std::isfinite(tf))
+        throw ct::Error("NLOptConSolver::changeTimeHorizon: tf must be finite and > 0, got " +
+                        std::to_string(tf));
+    checkSettingsFit(tf, settings_);  // throws before anything changes
     problem_.setTimeHorizon(tf);
     build();
 }
@@ -529,6 +566,14 @@ void NLOptConSolver<N, M>::changeCostFunction(const typename ProblemT::CostPtr& 
     for (auto& w : workers_)
         w->cost.reset(cost->clone());
     prepared_ = false;
+    if (initialized_) {
+        // The merit baseline must be the current iterate scored with the new cost.
+        if (!rolloutCandidate(0.0, false))
+            throw ct::Error(
+                "NLOptConSolver::changeCostFunction: the new cost is not finite on "
+                "the current trajectory");
+        acceptCandidate();
+    }
 }
 
 template <int N, int M>

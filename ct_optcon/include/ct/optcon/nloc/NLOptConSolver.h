@@ -129,6 +129,9 @@ private:
     double candidateCostAndDefects(double& defectNorm) const;
     bool isShotStart(int k) const { return k < K_ && k % shotLength_ == 0; }
     void acceptCandidate();
+    void record();
+    //! K = tf / dt, after checking that it is a positive integer and the integrator fits.
+    static int checkSettingsFit(double tf, const NLOptConSettings& settings);
     bool checkConvergence(double meritBefore, double meritAfter);
 
     ProblemT problem_;

@@ -14,7 +14,7 @@ namespace optcon {
  * @brief A fixed team of worker threads that runs `task(i, worker)` for i = 0..n-1, the indices
  * handed out dynamically; the caller's thread is worker 0. Nothing is allocated per run, and an
  * exception thrown by a task is rethrown by run() after all workers stopped.
- * Usage: `ParallelFor pool(2); pool.run(K, [&](int k, int w) { work(k, w); });`
+ * Usage: `ParallelFor pool(2); auto task = [&](int k, int w) { work(k, w); }; pool.run(K, task);`
  */
 class ParallelFor {
 public:

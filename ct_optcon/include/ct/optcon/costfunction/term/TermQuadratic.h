@@ -35,6 +35,8 @@ public:
         checkWeight(Q, 0.0, "TermQuadratic '" + name + "'", "Q");
         checkWeight(R, 0.0, "TermQuadratic '" + name + "'", "R");
         setReference(x_ref, u_ref);
+        xp_.setZero(Q.rows());
+        up_.setZero(R.rows());
     }
     TermQuadratic* clone() const override { return new TermQuadratic(*this); }
 
@@ -69,13 +71,11 @@ public:
 
     int parameterDim() const override { return this->stateDim_ + this->controlDim_; }
     void parameters(double t, double* p) const override {
-        StateVectorT xr(this->stateDim_);
-        ControlVectorT ur(this->controlDim_);
-        referenceAt(t, xr, ur);
+        referenceAt(t, xp_, up_);
         for (int i = 0; i < this->stateDim_; ++i)
-            p[i] = xr(i);
+            p[i] = xp_(i);
         for (int i = 0; i < this->controlDim_; ++i)
-            p[this->stateDim_ + i] = ur(i);
+            p[this->stateDim_ + i] = up_(i);
     }
     core::ADCGScalar evaluateTraced(const TracedState& x, const TracedControl& u,
                                     const TracedVector& p) const override {
@@ -117,6 +117,9 @@ private:
     ControlMatrixT R_;
     StateVectorT x_ref_, xr_, dx_;
     ControlVectorT u_ref_, ur_, du_;
+    // Scratch of the const parameters(); each thread works on its own clone.
+    mutable StateVectorT xp_;
+    mutable ControlVectorT up_;
 };
 
 }  // namespace optcon
