@@ -53,10 +53,13 @@ TEST(ControlSimulator, SampledLoopReachesTheClosedLoopEquilibrium) {
 
 TEST(ControlSimulator, HandOverFromAnotherThreadWhileRunning) {
     auto plant = std::make_shared<FirstOrder>();
-    ControlSimulator<1, 1> sim(1e-3, 1e-2, StateVector<1>::Zero(), plant, RK4, 50.0);
+    // 2 s of simulated time at 4x real time: 0.5 s of wall time, long enough that a slow (TSan,
+    // loaded CI) main thread still hands over while the run is in progress.
+    ControlSimulator<1, 1> sim(1e-3, 1e-2, StateVector<1>::Zero(), plant, RK4, 4.0);
     sim.simulate(2.0);
-    // Hammer the hand-over from this thread; TSan checks that it is race-free.
-    for (int i = 0; i < 200 && sim.isRunning(); ++i) {
+    // Hammer the hand-over from this thread until the simulation has taken several of them; TSan
+    // checks that it is race-free.
+    while (sim.isRunning() && sim.numControllerUpdates() < 20) {
         sim.setController(
             std::make_shared<ConstantController<1, 1>>(ControlVector<1>::Constant(2.0)));
         (void)sim.getState();
