@@ -22,6 +22,7 @@ include(GNUInstallDirs)
 include(ctWarnings)
 include(ctDependencies)
 include(ctCodegen)
+include(ctModule)
 
 set(CT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/ct")
 set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
@@ -29,11 +30,12 @@ set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 add_subdirectory(ct_core)
 add_subdirectory(ct_optcon)
+add_subdirectory(ct_rbd)
 
 # ct::ct is the umbrella target: it links every module built so far.
 add_library(ct_all INTERFACE)
 set_target_properties(ct_all PROPERTIES EXPORT_NAME ct)
-target_link_libraries(ct_all INTERFACE ct_core ct_optcon)
+target_link_libraries(ct_all INTERFACE ct_core ct_optcon ct_rbd)
 add_library(ct::ct ALIAS ct_all)
 install(TARGETS ct_all EXPORT ctTargets)
 

@@ -12,3 +12,7 @@ target_link_libraries(downstream_generator PRIVATE ct::core)
 add_executable(downstream_codegen codegen_main.c)
 ct_generate_code(downstream_codegen GENERATOR downstream_generator NAME pendulum_derivatives)
 target_link_libraries(downstream_codegen PRIVATE m)
+
+# Rigid-body dynamics from URDF.
+add_executable(downstream_rbd rbd_main.cpp)
+target_link_libraries(downstream_rbd PRIVATE ct::rbd)

@@ -17,4 +17,5 @@ run(${CMAKE_COMMAND} -S ${CT_SOURCE_DIR}/tests/downstream -B ${WORK_DIR}/build -
     -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/downstream_app)
+run(${WORK_DIR}/build/downstream_rbd)
 run(${WORK_DIR}/build/downstream_codegen)

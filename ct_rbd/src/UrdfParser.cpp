@@ -1,0 +1,210 @@
+// URDF -> RigidBodyModel<double> with urdfdom. Links on fixed joints are merged into their parent
+// body; every link stays a frame. Errors name the link or joint at fault.
+#include <console_bridge/console.h>
+
+#include <ct/rbd/algorithm/Crba.h>
+#include <urdf_parser/urdf_parser.h>
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace ct {
+namespace rbd {
+namespace detail {
+namespace {
+
+// Collects urdfdom's messages so that a parse error can quote them instead of printing them.
+class CollectingHandler : public console_bridge::OutputHandler {
+public:
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+            messages += (messages.empty() ? "" : "; ") + text;
+    }
+    std::string messages;
+};
+
+class HandlerScope {
+public:
+    explicit HandlerScope(console_bridge::OutputHandler* h) { console_bridge::useOutputHandler(h); }
+    ~HandlerScope() { console_bridge::restorePreviousOutputHandler(); }
+};
+
+SpatialTransform<double> transformOf(const urdf::Pose& pose) {
+    double x, y, z, w;
+    pose.rotation.getQuaternion(x, y, z, w);
+    const Eigen::Quaterniond q(w, x, y, z);
+    return SpatialTransform<double>::fromPose(
+        q.normalized().toRotationMatrix(),
+        Vector3<double>(pose.position.x, pose.position.y, pose.position.z));
+}
+
+// The link's inertia in the link frame; zero for a link without <inertial>.
+SpatialInertia<double> inertiaOf(const urdf::Link& link, const std::string& source) {
+    if (!link.inertial)
+        return SpatialInertia<double>();
+    const urdf::Inertial& in = *link.inertial;
+    const auto fail = [&](const std::string& what) {
+        throw ct::Error(source + ": link '" + link.name + "' " + what);
+    };
+    if (!std::isfinite(in.mass) || !(in.mass > 0.0)) {
+        std::ostringstream os;
+        os << "has mass " << in.mass << "; masses must be positive (leave out <inertial> for a "
+           << "massless frame)";
+        fail(os.str());
+    }
+    Matrix3<double> I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (!I.allFinite())
+        fail("has a non-finite inertia");
+    const Eigen::SelfAdjointEigenSolver<Matrix3<double>> eig(I);
+    if (!(eig.eigenvalues().minCoeff() > 0.0)) {
+        std::ostringstream os;
+        os << "has an inertia tensor that is not positive definite (eigenvalues "
+           << eig.eigenvalues().transpose() << ")";
+        fail(os.str());
+    }
+    const SpatialTransform<double> X = transformOf(in.origin);
+    const Matrix3<double> R = X.E().transpose();
+    return SpatialInertia<double>(in.mass, X.r(), R * I * R.transpose());
+}
+
+class Builder {
+public:
+    Builder(RigidBodyModel<double>& model, const std::string& source)
+        : model_(model), source_(source) {}
+
+    // Adds the links below `link`, which sits on body `body` at transform `fromBody` (body ->
+    // link).
+    void addChildren(const urdf::Link& link, int body, const SpatialTransform<double>& fromBody) {
+        for (const auto& joint : link.child_joints) {
+            const auto child = findChild(link, joint->child_link_name);
+            const SpatialTransform<double> placement =
+                transformOf(joint->parent_to_joint_origin_transform) * fromBody;
+            const SpatialInertia<double> inertia = inertiaOf(*child, source_);
+            switch (joint->type) {
+                case urdf::Joint::FIXED: {
+                    model_.addFrame(child->name, body, placement);
+                    model_.addInertia(body,
+                                      inertia.inFrame(placement.inverse().pose().linear(),
+                                                      placement.inverse().pose().translation()));
+                    addChildren(*child, body, placement);
+                    break;
+                }
+                case urdf::Joint::REVOLUTE:
+                case urdf::Joint::CONTINUOUS:
+                case urdf::Joint::PRISMATIC: {
+                    const Vector3<double> axis(joint->axis.x, joint->axis.y, joint->axis.z);
+                    if (!axis.allFinite() || !(axis.norm() > 1e-12))
+                        throw ct::Error(source_ + ": joint '" + joint->name + "' has a zero axis");
+                    JointLimits<double> limits;
+                    if (joint->limits) {
+                        if (joint->type != urdf::Joint::CONTINUOUS) {
+                            limits.lower = joint->limits->lower;
+                            limits.upper = joint->limits->upper;
+                        }
+                        if (joint->limits->velocity > 0)
+                            limits.velocity = joint->limits->velocity;
+                        if (joint->limits->effort > 0)
+                            limits.effort = joint->limits->effort;
+                    }
+                    if (limits.lower > limits.upper) {
+                        std::ostringstream os;
+                        os << source_ << ": joint '" << joint->name << "' has lower limit "
+                           << limits.lower << " above its upper limit " << limits.upper;
+                        throw ct::Error(os.str());
+                    }
+                    const JointType type = joint->type == urdf::Joint::PRISMATIC
+                                               ? JointType::Prismatic
+                                               : JointType::Revolute;
+                    const int newBody = model_.addBody(body, joint->name, type, axis.normalized(),
+                                                       placement, child->name, inertia, limits);
+                    addChildren(*child, newBody, SpatialTransform<double>());
+                    break;
+                }
+                default:
+                    throw ct::Error(source_ + ": joint '" + joint->name + "' has type " +
+                                    typeName(joint->type) +
+                                    "; ct_rbd supports revolute, continuous, prismatic and fixed "
+                                    "joints (a floating base is chosen with BaseType::Floating)");
+            }
+        }
+    }
+
+private:
+    static std::string typeName(int type) {
+        switch (type) {
+            case urdf::Joint::FLOATING:
+                return "floating";
+            case urdf::Joint::PLANAR:
+                return "planar";
+            default:
+                return "unknown";
+        }
+    }
+    urdf::LinkConstSharedPtr findChild(const urdf::Link& link, const std::string& name) const {
+        for (const auto& c : link.child_links)
+            if (c->name == name)
+                return c;
+        throw ct::Error(source_ + ": link '" + name + "' is missing");
+    }
+
+    RigidBodyModel<double>& model_;
+    const std::string& source_;
+};
+
+// Every joint needs some inertia to move (ABA divides by it): M(q = 0) must be positive definite.
+void checkInertiaReachesEveryJoint(const RigidBodyModel<double>& model, const std::string& source) {
+    if (model.nv() == 0)
+        return;
+    RigidBodyData<double> data(model);
+    const MatrixX<double>& M =
+        crba(model, data, VectorX<double>(VectorX<double>::Zero(model.nJoints())));
+    const int offset = model.floatingBase() ? 6 : 0;
+    if (model.floatingBase() &&
+        Eigen::LLT<Matrix6<double>>(M.topLeftCorner<6, 6>()).info() != Eigen::Success)
+        throw ct::Error(source + ": the floating base link '" + model.bodyNames()[0] +
+                        "' and the links it carries have no mass or a singular inertia");
+    for (int j = 0; j < model.nJoints(); ++j)
+        if (!(M(offset + j, offset + j) > 1e-12))
+            throw ct::Error(source + ": joint '" + model.jointNames()[j] + "' moves link '" +
+                            model.bodyNames()[j + 1] +
+                            "', but neither it nor the links below it have inertia about the axis");
+    if (Eigen::LLT<MatrixX<double>>(M).info() != Eigen::Success)
+        throw ct::Error(source + ": the mass matrix at q = 0 is not positive definite");
+}
+
+}  // namespace
+
+std::string readTextFile(const std::string& path, const char* where) {
+    std::ifstream in(path);
+    if (!in)
+        throw ct::Error(std::string(where) + ": cannot open '" + path + "'");
+    std::ostringstream os;
+    os << in.rdbuf();
+    return os.str();
+}
+
+RigidBodyModel<double> parseUrdf(const std::string& xml, BaseType base, const std::string& source) {
+    urdf::ModelInterfaceSharedPtr urdf;
+    CollectingHandler handler;
+    {
+        HandlerScope scope(&handler);
+        urdf = urdf::parseURDF(xml);
+    }
+    if (!urdf)
+        throw ct::Error(source + " is not valid URDF" +
+                        (handler.messages.empty() ? std::string() : ": " + handler.messages));
+    const urdf::LinkConstSharedPtr root = urdf->getRoot();
+    if (!root)
+        throw ct::Error(source + " has no root link");
+    RigidBodyModel<double> model(base, root->name, inertiaOf(*root, source));
+    Builder(model, source).addChildren(*root, 0, SpatialTransform<double>());
+    checkInertiaReachesEveryJoint(model, source);
+    return model;
+}
+
+}  // namespace detail
+}  // namespace rbd
+}  // namespace ct

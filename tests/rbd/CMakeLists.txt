@@ -1,0 +1,19 @@
+find_package(orocos_kdl REQUIRED CONFIG)
+find_package(urdfdom REQUIRED CONFIG)
+
+# The test robots' URDF files, read at run time.
+set(CT_RBD_TEST_URDF_DIR ${CMAKE_CURRENT_SOURCE_DIR}/urdf)
+
+set(RBD_TESTS
+  spatial/SpatialAlgebraTest
+  model/UrdfParserTest
+  algorithm/KdlOracleTest
+  algorithm/IdentitiesTest
+  algorithm/FloatingBaseTest)
+foreach(test ${RBD_TESTS})
+  get_filename_component(name ${test} NAME)
+  ct_add_test(rbd_${name} ${test}.cpp LIBS ct::rbd)
+  target_compile_definitions(rbd_${name} PRIVATE CT_RBD_TEST_URDF_DIR="${CT_RBD_TEST_URDF_DIR}")
+endforeach()
+target_include_directories(rbd_KdlOracleTest PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(rbd_KdlOracleTest PRIVATE ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
