@@ -25,17 +25,19 @@ include(ctCodegen)
 include(ctModule)
 
 set(CT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/ct")
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+# The installed libraries find each other next to themselves, wherever the prefix is.
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 add_subdirectory(ct_core)
 add_subdirectory(ct_optcon)
 add_subdirectory(ct_rbd)
+add_subdirectory(ct_models)
 
 # ct::ct is the umbrella target: it links every module built so far.
 add_library(ct_all INTERFACE)
 set_target_properties(ct_all PROPERTIES EXPORT_NAME ct)
-target_link_libraries(ct_all INTERFACE ct_core ct_optcon ct_rbd)
+target_link_libraries(ct_all INTERFACE ct_core ct_optcon ct_rbd ct_models)
 add_library(ct::ct ALIAS ct_all)
 install(TARGETS ct_all EXPORT ctTargets)
 

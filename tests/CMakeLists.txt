@@ -21,6 +21,7 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(optcon)
 add_subdirectory(rbd)
+add_subdirectory(models)
 
 # The installed package works for a separate project: install into a fresh prefix, then configure,
 # build and run tests/downstream against it.

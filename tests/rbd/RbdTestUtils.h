@@ -6,7 +6,10 @@
 
 namespace rbd_test {
 
+//! A test robot's URDF path; "models/<file>" names one of ct_models' robots.
 inline std::string urdf(const std::string& file) {
+    if (file.rfind("models/", 0) == 0)
+        return std::string(CT_MODELS_URDF_DIR) + "/" + file.substr(7);
     return std::string(CT_RBD_TEST_URDF_DIR) + "/" + file;
 }
 

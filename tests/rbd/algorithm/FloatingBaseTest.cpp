@@ -219,4 +219,6 @@ TEST_P(FloatingBase, PassiveMotionConservesEnergyAndMomentum) {
     EXPECT_GT((s.R - rotationFromEulerXYZ(Vector3<double>(0.3, -0.2, 0.5))).norm(), 0.1);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, FloatingBase, ::testing::Values("arm6.urdf", "tree.urdf"));
+INSTANTIATE_TEST_SUITE_P(Robots, FloatingBase,
+                         ::testing::Values("arm6.urdf", "tree.urdf", "models/hyq.urdf",
+                                           "models/quadrotor_with_load.urdf"));

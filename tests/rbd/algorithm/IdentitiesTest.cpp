@@ -138,4 +138,6 @@ TEST_P(Identities, PassiveMotionConservesEnergy) {
     EXPECT_NEAR(energy(q, v), E0, 1e-7 * (1 + std::abs(E0)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, Identities, ::testing::Values("arm6.urdf", "tree.urdf"));
+INSTANTIATE_TEST_SUITE_P(Robots, Identities,
+                         ::testing::Values("arm6.urdf", "tree.urdf", "models/hya.urdf",
+                                           "models/hyq.urdf"));

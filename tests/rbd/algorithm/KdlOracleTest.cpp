@@ -11,6 +11,7 @@
 #include <random>
 
 #include "../KdlOracle.h"
+#include "../RbdTestUtils.h"
 
 using namespace ct::rbd;
 
@@ -18,7 +19,7 @@ namespace {
 
 struct Robot {
     explicit Robot(const std::string& file)
-        : path(std::string(CT_RBD_TEST_URDF_DIR) + "/" + file),
+        : path(rbd_test::urdf(file)),
           model(RigidBodyModel<>::fromUrdfFile(path, BaseType::Fixed)),
           data(model),
           tree(kdl_oracle::treeFromUrdfFile(path)),
@@ -217,4 +218,9 @@ TEST(KdlOracleChain, ForwardDynamicsMatchesKdlsOwnSolver) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, KdlOracle, ::testing::Values("arm6.urdf", "tree.urdf"));
+// The test robots and ct_models' fixed-base-capable robots (HyQ and the slung load on a fixed
+// base here; their floating bases are checked in FloatingBaseTest).
+INSTANTIATE_TEST_SUITE_P(Robots, KdlOracle,
+                         ::testing::Values("arm6.urdf", "tree.urdf", "models/hya.urdf",
+                                           "models/hyq.urdf", "models/inverted_pendulum.urdf",
+                                           "models/quadrotor_with_load.urdf"));

@@ -1,7 +1,10 @@
 #pragma once
 
-// The double instantiations of the rigid-body algorithms live in libct_rbd; including files
-// only declare them, which keeps their compile times short.
+// The double, AD and codegen-tracing instantiations of the rigid-body algorithms live in
+// libct_rbd; including files only declare them, which keeps their compile times short.
+#include <ct/core/derivatives/ADScalar.h>
+#include <ct/core/derivatives/codegen/ADCGScalar.h>
+
 #include "algorithm/Aba.h"
 #include "algorithm/Crba.h"
 #include "algorithm/Kinematics.h"
@@ -50,5 +53,11 @@ namespace rbd {
 extern template class RigidBodyModel<double>;
 extern template struct RigidBodyData<double>;
 CT_RBD_ALGORITHMS(extern template, double)
+extern template class RigidBodyModel<core::ADScalar>;
+extern template struct RigidBodyData<core::ADScalar>;
+CT_RBD_ALGORITHMS(extern template, core::ADScalar)
+extern template class RigidBodyModel<core::ADCGScalar>;
+extern template struct RigidBodyData<core::ADCGScalar>;
+CT_RBD_ALGORITHMS(extern template, core::ADCGScalar)
 }  // namespace rbd
 }  // namespace ct
