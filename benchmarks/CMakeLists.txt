@@ -20,3 +20,11 @@ if(NOT TARGET ct_optcon_test_support)
   target_link_libraries(ct_optcon_test_support PUBLIC ct::optcon)
 endif()
 ct_add_benchmark(bench_nlocp optcon/NLOptConBenchmark.cpp LIBS ct_optcon_test_support)
+
+# Rigid-body dynamics, with Orocos KDL as the baseline (a test-only dependency, as in tests/rbd).
+find_package(orocos_kdl REQUIRED CONFIG)
+find_package(urdfdom REQUIRED CONFIG)
+ct_add_benchmark(bench_rbd_algorithms rbd/RbdAlgorithmsBenchmark.cpp
+  LIBS ct::models ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
+target_include_directories(bench_rbd_algorithms PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+ct_add_benchmark(bench_rbd_derivatives rbd/RbdDerivativesBenchmark.cpp LIBS ct::models)

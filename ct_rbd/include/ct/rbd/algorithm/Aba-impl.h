@@ -68,7 +68,15 @@ void abaPasses(const RigidBodyModel<S>& model, RigidBodyData<S>& data, const Vec
         const int p = model.parent(i);
         if (p == 0 && !model.floatingBase())
             continue;
-        const Matrix6<S> Ia = data.IA[i] - data.U[i] * data.Dinv[i] * data.U[i].transpose();
+        // IA - U D^-1 U^T, symmetric: each distinct entry once.
+        Matrix6<S> Ia;
+        const Vector6<S> UD = data.U[i] * data.Dinv[i];
+        for (int r = 0; r < 6; ++r)
+            for (int c = r; c < 6; ++c) {
+                const S value = data.IA[i](r, c) - UD(r) * data.U[i](c);
+                Ia(r, c) = value;
+                Ia(c, r) = value;
+            }
         const ForceVector<S> pa =
             data.pA[i] + Ia * data.c[i] + data.U[i] * (data.Dinv[i] * data.u[i]);
         data.IA[p] += data.Xup[i].transformInertiaToParent(Ia);

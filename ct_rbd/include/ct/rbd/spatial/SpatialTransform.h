@@ -94,10 +94,36 @@ public:
         return X;
     }
 
-    //! X^T I X: an inertia given in B, expressed in A.
+    /**
+     * X^T I X: a symmetric inertia [A B; B^T C] given in B, expressed in A. With the rotated
+     * blocks A', B', C' (E^T . E) and S = skew(r): [A' + M + M^T - S C' S, B' + S C'; ., C'],
+     * M = S B'^T. Exploiting the structure and the symmetry takes about a third of the products
+     * of the dense 6 x 6 form, which matters most in generated code.
+     */
     Matrix6<S> transformInertiaToParent(const Matrix6<S>& I) const {
-        const Matrix6<S> X = matrix();
-        return X.transpose() * I * X;
+        const Matrix3<S> A = rotateSymmetric(I.template topLeftCorner<3, 3>());
+        const Matrix3<S> C = rotateSymmetric(I.template bottomRightCorner<3, 3>());
+        const Matrix3<S> B = E_.transpose() * I.template topRightCorner<3, 3>() * E_;
+        const Matrix3<S> Sr = skew(r_);
+        const Matrix3<S> SC = Sr * C;
+        const Matrix3<S> M = Sr * B.transpose();
+        const Matrix3<S> SCS = SC * Sr;
+        Matrix6<S> out;
+        for (int i = 0; i < 3; ++i)
+            for (int j = i; j < 3; ++j) {
+                const S a = A(i, j) + M(i, j) + M(j, i) - SCS(i, j);
+                out(i, j) = a;
+                out(j, i) = a;
+                out(3 + i, 3 + j) = C(i, j);
+                out(3 + j, 3 + i) = C(i, j);
+            }
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                const S b = B(i, j) + SC(i, j);
+                out(i, 3 + j) = b;
+                out(3 + j, i) = b;
+            }
+        return out;
     }
 
     template <typename T>
@@ -106,6 +132,19 @@ public:
     }
 
 private:
+    //! E^T Y E for a symmetric Y, computing each distinct entry once.
+    Matrix3<S> rotateSymmetric(const Matrix3<S>& Y) const {
+        const Matrix3<S> T = E_.transpose() * Y;
+        Matrix3<S> out;
+        for (int i = 0; i < 3; ++i)
+            for (int j = i; j < 3; ++j) {
+                const S v = T(i, 0) * E_(0, j) + T(i, 1) * E_(1, j) + T(i, 2) * E_(2, j);
+                out(i, j) = v;
+                out(j, i) = v;
+            }
+        return out;
+    }
+
     Matrix3<S> E_;
     Vector3<S> r_;
 };
