@@ -10,7 +10,9 @@ set(OPTCON_TESTS
   nloc/QuadrotorTest
   nloc/GoldenLogTest
   nloc/FailureTest
-  nloc/ChangeProblemTest)
+  nloc/ChangeProblemTest
+  mpc/MpcTest
+  mpc/MpcQuadrotorTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.
 add_library(ct_optcon_test_pendulum STATIC nloc/SolverInstantiations.cpp)
 target_link_libraries(ct_optcon_test_pendulum PUBLIC ct::optcon)

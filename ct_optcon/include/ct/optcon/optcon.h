@@ -1,7 +1,7 @@
 #pragma once
 
 // Umbrella header of ct_optcon: cost functions, problems, LQR, LQ solvers and the Gauss-Newton
-// shooting solvers.
+// shooting solvers, and MPC around them.
 
 #include <ct/core/core.h>
 
@@ -24,6 +24,7 @@
 #include "lqr/DARE.h"
 #include "lqr/FHDTLQR.h"
 #include "lqr/LQR.h"
+#include "mpc/MPC.h"
 #include "nloc/NLOptConSolver.h"
 #include "problem/ContinuousOptConProblem.h"
 #include "problem/DiscreteOptConProblem.h"

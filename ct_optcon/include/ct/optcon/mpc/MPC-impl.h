@@ -1,0 +1,233 @@
+#pragma once
+
+#include <sstream>
+
+namespace ct {
+namespace optcon {
+namespace detail {
+
+//! The running policy on absolute time: u(x, t) = policy(x, t - t_policy).
+template <int N, int M>
+class TimeShiftedPolicy : public core::Controller<N, M, double> {
+public:
+    using PolicyT = core::StateFeedbackController<N, M>;
+    TimeShiftedPolicy(const PolicyT& policy, double tPolicy) : policy_(policy), t0_(tPolicy) {}
+    TimeShiftedPolicy* clone() const override { return new TimeShiftedPolicy(*this); }
+    void computeControl(const typename PolicyT::StateVectorT& x, const double& t,
+                        typename PolicyT::ControlVectorT& u) override {
+        policy_.computeControl(x, t - t0_, u);
+    }
+
+private:
+    PolicyT policy_;
+    double t0_;
+};
+
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace detail
+
+template <typename SOLVER>
+MPC<SOLVER>::MPC(const ProblemT& problem, const NLOptConSettings& solverSettings,
+                 const mpc_settings& mpcSettings, std::shared_ptr<PolicyHandlerT> policyHandler)
+    : problem_(problem),
+      solverSettings_(solverSettings),
+      mpcSettings_(mpcSettings),
+      T0_(problem.getTimeHorizon()),
+      timings_(mpcSettings.deadlineUs_ * 1e-6) {
+    mpcSettings_.validate();
+    setPolicyHandler(std::move(policyHandler));
+    solver_ = std::make_unique<SOLVER>(problem_, solverSettings_);
+    K_ = solver_->getNumStages();
+    forwardSystem_ = typename ProblemT::SystemPtr(problem_.getNonlinearSystem()->clone());
+    predictedState_ = problem_.getInitialState();
+}
+
+template <typename SOLVER>
+void MPC<SOLVER>::setPolicyHandler(std::shared_ptr<PolicyHandlerT> handler) {
+    if (!handler)
+        throw ct::Error("MPC: the policy handler is null");
+    handler_ = std::move(handler);
+}
+
+template <typename SOLVER>
+void MPC<SOLVER>::setInitialGuess(const PolicyT& guess) {
+    if (guess.empty())
+        throw ct::Error("MPC::setInitialGuess: the guess is empty");
+    if (!policyIsFinite(guess))
+        throw ct::Error("MPC::setInitialGuess: the guess contains non-finite values");
+    initialGuess_ = guess;
+}
+
+template <typename SOLVER>
+void MPC<SOLVER>::resetMpc() {
+    started_ = prepared_ = horizonReached_ = haveSolution_ = false;
+    timings_.clear();
+    failures_ = 0;
+}
+
+template <typename SOLVER>
+double MPC<SOLVER>::delaySeconds() const {
+    double delay = 1e-6 * double(mpcSettings_.additionalDelayUs_);
+    if (mpcSettings_.measureDelay_ && !mpcSettings_.useExternalTiming_)
+        delay += mpcSettings_.delayMeasurementMultiplier_ * lastFeedbackSeconds_;
+    else
+        delay += 1e-6 * double(mpcSettings_.fixedDelayUs_);
+    return delay;
+}
+
+template <typename SOLVER>
+bool MPC<SOLVER>::policyIsFinite(const PolicyT& p) const {
+    for (const auto& x : p.x_ref())
+        if (!core::allFinite(x))
+            return false;
+    for (const auto& u : p.uff())
+        if (!core::allFinite(u))
+            return false;
+    for (const auto& L : p.K())
+        if (!core::allFinite(L))
+            return false;
+    return true;
+}
+
+template <typename SOLVER>
+void MPC<SOLVER>::prepareIteration(double t) {
+    if (!std::isfinite(t))
+        throw ct::Error("MPC::prepareIteration: t is not finite");
+    if (initialGuess_.empty())
+        throw ct::Error("MPC::prepareIteration: call setInitialGuess first");
+    const auto start = std::chrono::steady_clock::now();
+    if (!started_) {
+        t0_ = t;
+        started_ = true;
+    }
+    const double dt = solverSettings_.dt;
+    // The solve will start where the state is predicted: t plus the expected delay.
+    const double tStart = t + (mpcSettings_.stateForwardIntegration_ ? delaySeconds() : 0.0);
+    currentHorizon_ = mpcTimeHorizon(mpcSettings_, T0_, t0_, tStart);
+    const int K = int(std::lround(currentHorizon_ / dt));
+    if (K < 1) {
+        horizonReached_ = true;
+        prepared_ = false;
+        return;
+    }
+    if (K != K_) {
+        solver_->changeTimeHorizon(K * dt);
+        K_ = K;
+    }
+    const bool warm = haveSolution_ && !mpcSettings_.coldStart_;
+    try {
+        solver_->setInitialGuess(
+            warm ? handler_->designWarmStartingPolicy(tStart - tPolicy_, K, dt, lastPolicy_)
+                 : handler_->designWarmStartingPolicy(0.0, K, dt, initialGuess_));
+        solver_->prepareIteration();
+    } catch (const ct::Error& e) {
+        // finishIteration reports it; the solver is rebuilt from a guess next cycle.
+        lastFailure_ = e.what();
+    }
+    prepared_ = true;
+    prepareSeconds_ = detail::secondsSince(start);
+}
+
+template <typename SOLVER>
+typename MPC<SOLVER>::StateVectorT MPC<SOLVER>::forwardIntegrate(const StateVectorT& x, double t,
+                                                                 double delay) {
+    if (!(delay > 0.0) || !haveSolution_)
+        return x;
+    forwardSystem_->setController(
+        std::make_shared<detail::TimeShiftedPolicy<STATE_DIM, CONTROL_DIM>>(lastPolicy_, tPolicy_));
+    core::Integrator<STATE_DIM> integrator(forwardSystem_,
+                                           mpcSettings_.stateForwardIntegratorType_);
+    const int steps = std::max(1, int(std::ceil(delay / mpcSettings_.stateForwardIntegration_dt_)));
+    StateVectorT y = x;
+    integrator.integrate_n_steps(y, t, steps, delay / steps);
+    return y;
+}
+
+template <typename SOLVER>
+bool MPC<SOLVER>::finishIteration(const StateVectorT& x, double t, PolicyT& newPolicy,
+                                  double& t_policy) {
+    if (!prepared_)
+        throw ct::Error(horizonReached_ ? "MPC::finishIteration: the time horizon is used up"
+                                        : "MPC::finishIteration: call prepareIteration first");
+    core::checkSize(x, problem_.getInitialState().size(), "MPC::finishIteration", "state x");
+    core::checkFinite(x, "MPC::finishIteration", "state x");
+    const auto start = std::chrono::steady_clock::now();
+    prepared_ = false;
+    bool ok = lastFailure_.empty();
+    std::string failure = lastFailure_;
+    lastFailure_.clear();
+    double tStart = t;
+    if (ok) {
+        try {
+            lastDelay_ = mpcSettings_.stateForwardIntegration_ ? delaySeconds() : 0.0;
+            predictedState_ = forwardIntegrate(x, t, lastDelay_);
+            tStart = t + lastDelay_;
+            solver_->changeInitialState(predictedState_);
+            solver_->finishIteration();
+            for (int i = 1; i < mpcSettings_.maxIterationsPerCycle_; ++i)
+                solver_->runIteration();
+            const SolverStatus status = solver_->getStatus();
+            if (status == SolverStatus::DIVERGED || status == SolverStatus::NON_FINITE) {
+                ok = false;
+                failure = "solver status " + toString(status) + ": " + solver_->getLastError();
+            }
+        } catch (const ct::Error& e) {
+            ok = false;
+            failure = e.what();
+        }
+    }
+    if (ok) {
+        PolicyT solution = solver_->getSolution();
+        if (!policyIsFinite(solution)) {
+            ok = false;
+            failure = "the solver returned a non-finite policy";
+        } else if (mpcSettings_.postTruncation_) {
+            // Drop the part of the policy that passed while solving.
+            const double solveTime =
+                mpcSettings_.useExternalTiming_
+                    ? 1e-6 * double(mpcSettings_.fixedDelayUs_ + mpcSettings_.additionalDelayUs_)
+                    : detail::secondsSince(start) + prepareSeconds_;
+            lastPolicy_ =
+                handler_->designWarmStartingPolicy(solveTime, K_, solverSettings_.dt, solution);
+            tPolicy_ = t + solveTime;
+            haveSolution_ = true;
+        } else {
+            lastPolicy_ = solution;
+            tPolicy_ = tStart;
+            haveSolution_ = true;
+        }
+    }
+    if (!ok) {
+        ++failures_;
+        lastFailure_.clear();
+        failureLog_ = failure;
+    }
+    const double feedback = detail::secondsSince(start);
+    lastFeedbackSeconds_ = feedback;
+    timings_.record(prepareSeconds_, feedback);
+    if (!haveSolution_) {
+        // Nothing good yet: hand back the initial guess from now on.
+        lastPolicy_ =
+            handler_->designWarmStartingPolicy(0.0, K_, solverSettings_.dt, initialGuess_);
+        tPolicy_ = t;
+    }
+    newPolicy = lastPolicy_;
+    t_policy = tPolicy_;
+    return ok;
+}
+
+template <typename SOLVER>
+std::string MPC<SOLVER>::mpcSummary() const {
+    std::ostringstream os;
+    os << "MPC (" << toString(mpcSettings_.mpc_mode_) << ", horizon " << currentHorizon_ << " s, "
+       << K_ << " stages): " << timings_.summary() << "; solver failures " << failures_;
+    if (!failureLog_.empty())
+        os << " (last: " << failureLog_ << ")";
+    return os.str();
+}
+
+}  // namespace optcon
+}  // namespace ct
