@@ -28,3 +28,6 @@ ct_add_benchmark(bench_rbd_algorithms rbd/RbdAlgorithmsBenchmark.cpp
   LIBS ct::models ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(bench_rbd_algorithms PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 ct_add_benchmark(bench_rbd_derivatives rbd/RbdDerivativesBenchmark.cpp LIBS ct::models)
+
+# MPC cycle rates.
+ct_add_benchmark(bench_mpc mpc/MpcBenchmark.cpp LIBS ct_optcon_test_support)

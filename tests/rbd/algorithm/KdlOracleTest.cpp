@@ -205,7 +205,11 @@ TEST(KdlOracleChain, ForwardDynamicsMatchesKdlsOwnSolver) {
     Robot r("arm6.urdf");
     KDL::Chain chain;
     ASSERT_TRUE(r.tree.getChain("base_link", "ee", chain));
-    KDL::ChainFdSolver_RNE fd(chain, kGravity);
+    // Never destroyed: Debian's KDL allocates the solver's Eigen members inside the library,
+    // and under AddressSanitizer this file's Eigen frees with a different (aligned) allocator.
+    // A static pointer keeps it reachable, so LeakSanitizer does not count it either.
+    static KDL::ChainFdSolver_RNE* const fdSolver = new KDL::ChainFdSolver_RNE(chain, kGravity);
+    KDL::ChainFdSolver_RNE& fd = *fdSolver;
     std::mt19937 rng(7);
     const int n = r.model.nJoints();
     for (int trial = 0; trial < 10; ++trial) {
