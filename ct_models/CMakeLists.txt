@@ -1,4 +1,4 @@
-ct_add_module(models src/ModelPaths.cpp src/HyQGenerated.cpp)
+ct_add_module(models src/ModelPaths.cpp src/HyQGenerated.cpp src/HyQNmpc.cpp src/HyQClosedLoop.cpp)
 target_link_libraries(ct_models PUBLIC ct_rbd)
 set(CT_MODELS_URDF_INSTALL_DIR ${CMAKE_INSTALL_FULL_DATADIR}/ct/urdf)
 target_compile_definitions(ct_models PRIVATE

@@ -29,6 +29,7 @@ ct_add_example(control_simulator)
 ct_add_example(lqr_oscillator LIBS ct::optcon PLOT open_position,lqr_position,lqr_force)
 ct_add_example(ilqr_pendulum LIBS ct::optcon PLOT angle,rate,torque)
 ct_add_example(gnms_quadrotor LIBS ct::optcon PLOT x,y,z)
+ct_add_example(hyq_nmpc LIBS ct::models)
 
 if(CT_BUILD_TESTS)
   # The plotting helper turns the oscillator's CSV into a PNG.

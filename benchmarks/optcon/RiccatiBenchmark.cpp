@@ -32,11 +32,12 @@ std::shared_ptr<LQOCProblem<N, M>> makeProblem(int K, int n, int m) {
     return p;
 }
 
-// Multiply-adds of one backward stage, counted from the products in GNRiccatiSolver::solve:
-// S*A, A'(SA) (n^3 each), S*B, B'(SA) (n^2 m each), B'(SB), H*L (n m^2 each), L'(HL), L'G, G'L
-// (n^2 m each), the Cholesky (m^3/6) and its solve for L (n m^2); 2 flops per multiply-add.
+// Multiply-adds of one backward stage, counted from the products in GNRiccatiSolver::solve
+// (unregularised H, the default here): S*A (n^3), the lower triangle of A'(SA) (n^3 / 2), S*B,
+// B'(SA) (n^2 m each), B'(SB) (n m^2), the Cholesky (m^3/6) and its solve for L (n m^2), the lower
+// triangle of L'G (n^2 m / 2); 2 flops per multiply-add.
 double flopsPerStage(double n, double m) {
-    return 2.0 * (2 * n * n * n + 5 * n * n * m + 3 * n * m * m + m * m * m / 6.0);
+    return 2.0 * (1.5 * n * n * n + 2.5 * n * n * m + 2 * n * m * m + m * m * m / 6.0);
 }
 
 template <int N, int M>

@@ -8,43 +8,80 @@
 namespace ct {
 namespace models {
 
-HyQLinearizer::HyQLinearizer()
-    : core::LinearizerBase<36, 12, double>(36, 12, "HyQLinearizer"),
+namespace {
+constexpr int kStates = 36, kControls = 12;
+
+int workSize() {
+    return std::max(
+        {ct_models_hyq_fd_forward_work_size(), ct_models_hyq_fd_jacobian_work_size(), 1});
+}
+
+//! z = (x, u, t) after checking sizes (dynamic sizes are only known here) and finiteness.
+template <typename X, typename U>
+void pack(const X& x, const U& u, double t, const char* who, Eigen::Matrix<double, 49, 1>& z) {
+    core::checkSize(x, kStates, who, "state x");
+    core::checkSize(u, kControls, who, "control u");
+    core::checkFinite(x, who, "state x");
+    core::checkFinite(u, who, "control u");
+    z.head<kStates>() = x;
+    z.segment<kControls>(kStates) = u;
+    z(48) = t;
+}
+}  // namespace
+
+template <int N, int M>
+HyQLinearizerT<N, M>::HyQLinearizerT()
+    : Base(kStates, kControls, "HyQLinearizer"),
       z_(Eigen::Matrix<double, 49, 1>::Zero()),
-      work_(Eigen::VectorXd::Zero(std::max(
-          {ct_models_hyq_fd_forward_work_size(), ct_models_hyq_fd_jacobian_work_size(), 1}))),
+      work_(Eigen::VectorXd::Zero(workSize())),
       nonZeros_(Eigen::VectorXd::Zero(std::max(int(ct_models_hyq_fd_jacobian_nnz), 1))) {
     static_assert(ct_models_hyq_fd_input_dim == 49 && ct_models_hyq_fd_output_dim == 36,
                   "the generated HyQ code has unexpected dimensions");
 }
 
-void HyQLinearizer::pack(const StateVectorT& x, const ControlVectorT& u, const time_t& t) {
-    core::checkFinite(x, "HyQLinearizer", "state x");
-    core::checkFinite(u, "HyQLinearizer", "control u");
-    z_.head<36>() = x;
-    z_.segment<12>(36) = u;
-    z_(48) = t;
-}
-
-void HyQLinearizer::computeControlledDynamics(const StateVectorT& x, const time_t& t,
-                                              const ControlVectorT& u, StateVectorT& dx) {
-    pack(x, u, t);
+template <int N, int M>
+void HyQLinearizerT<N, M>::computeControlledDynamics(const StateVectorT& x, const time_t& t,
+                                                     const ControlVectorT& u, StateVectorT& dx) {
+    pack(x, u, t, "HyQLinearizer", z_);
+    dx.resize(kStates);
     ct_models_hyq_fd_forward(z_.data(), dx.data(), work_.data());
 }
 
-void HyQLinearizer::linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) {
-    pack(x, u, t);
+template <int N, int M>
+void HyQLinearizerT<N, M>::linearize(const StateVectorT& x, const ControlVectorT& u,
+                                     const time_t& t) {
+    pack(x, u, t, "HyQLinearizer", z_);
     ct_models_hyq_fd_jacobian(z_.data(), nonZeros_.data(), work_.data());
-    A_.setZero();
-    B_.setZero();
+    this->A_.setZero();
+    this->B_.setZero();
     for (int e = 0; e < ct_models_hyq_fd_jacobian_nnz; ++e) {
         const int r = ct_models_hyq_fd_jacobian_rows[e], c = ct_models_hyq_fd_jacobian_cols[e];
-        if (c < 36)
-            A_(r, c) = nonZeros_(e);
-        else if (c < 48)
-            B_(r, c - 36) = nonZeros_(e);
+        if (c < kStates)
+            this->A_(r, c) = nonZeros_(e);
+        else if (c < kStates + kControls)
+            this->B_(r, c - kStates) = nonZeros_(e);
     }
 }
+
+template <int N, int M>
+HyQGeneratedSystem<N, M>::HyQGeneratedSystem()
+    : Base(kStates, kControls, core::GENERAL),
+      z_(Eigen::Matrix<double, 49, 1>::Zero()),
+      work_(Eigen::VectorXd::Zero(workSize())) {}
+
+template <int N, int M>
+void HyQGeneratedSystem<N, M>::computeControlledDynamics(const StateVectorT& x, const time_t& t,
+                                                         const ControlVectorT& u,
+                                                         StateVectorT& dx) {
+    pack(x, u, t, "HyQGeneratedSystem", z_);
+    dx.resize(kStates);
+    ct_models_hyq_fd_forward(z_.data(), dx.data(), work_.data());
+}
+
+template class HyQLinearizerT<36, 12>;
+template class HyQLinearizerT<Eigen::Dynamic, Eigen::Dynamic>;
+template class HyQGeneratedSystem<36, 12>;
+template class HyQGeneratedSystem<Eigen::Dynamic, Eigen::Dynamic>;
 
 HyQGeneratedDynamics::HyQGeneratedDynamics()
     : work_(Eigen::VectorXd::Zero(std::max(

@@ -12,6 +12,7 @@ template class CostFunctionAnalytical<Dyn, Dyn>;
 template class CostFunctionAD<Dyn, Dyn>;
 template class CARE<Dyn, Dyn>;
 template class DARE<Dyn, Dyn>;
+template class MPC<NLOptConSolver<Dyn, Dyn>>;
 
 }  // namespace optcon
 }  // namespace ct

@@ -34,7 +34,10 @@ struct HyQ {
      * Ground contacts: 15 kN/m (about 1.4 cm of compression per foot in stance), 100 N s/m of
      * normal and tangential damping, 2 mm of smoothing (alpha = 500 / m). The damping is low on
      * purpose: acting on the light lower leg (0.022 kg m^2 about the knee, 0.33 m lever) it adds
-     * c l^2 / I = 500 / s, which keeps explicit RK4 stable at the 5 ms step of NMPC.
+     * c l^2 / I = 500 / s, which keeps explicit RK4 stable at the 5 ms step of NMPC. The
+     * tangential velocity is smoothed on v0 = 1 m/s: the tangential force saturates at c_t v0,
+     * and with a smaller v0 (5 cm/s gives 5 N per foot) the feet stand on ice and no controller
+     * can stop a push.
      */
     static rbd::EEContactModel<double>::Parameters contactParameters() {
         rbd::EEContactModel<double>::Parameters p;
@@ -43,7 +46,7 @@ struct HyQ {
         p.alpha = 500.0;
         p.forceScale = 5.0;
         p.tangentialDamping = 100.0;
-        p.velocityScale = 0.05;
+        p.velocityScale = 1.0;
         return p;
     }
     template <typename S = double>

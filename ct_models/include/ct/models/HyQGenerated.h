@@ -1,6 +1,7 @@
 #pragma once
 
 #include <ct/core/linearization/LinearizerBase.h>
+#include <ct/core/systems/ControlledSystem.h>
 #include <Eigen/Core>
 
 namespace ct {
@@ -10,22 +11,58 @@ namespace models {
  * @brief HyQ's linearisation with contacts from code generated and compiled while ct was built
  * (ahead of time: no compiler is needed at run time): f(x, u) and A = df/dx, B = df/du of
  * HyQ::system() with its default contact parameters.
+ *
+ * Fixed sizes (HyQLinearizer) for fixed-size solvers; HyQLinearizerT<Eigen::Dynamic,
+ * Eigen::Dynamic> for the dynamic-size solvers compiled into libct_optcon (36 x 12 at run time).
  * Usage: `auto lin = std::make_shared<ct::models::HyQLinearizer>(); lin->getDerivativeState(x, u);`
  */
-class HyQLinearizer : public core::LinearizerBase<36, 12, double> {
+template <int STATE_DIM = 36, int CONTROL_DIM = 12>
+class HyQLinearizerT : public core::LinearizerBase<STATE_DIM, CONTROL_DIM, double> {
 public:
-    HyQLinearizer();
-    HyQLinearizer* clone() const override { return new HyQLinearizer(*this); }
+    using Base = core::LinearizerBase<STATE_DIM, CONTROL_DIM, double>;
+    using typename Base::ControlVectorT;
+    using typename Base::StateVectorT;
+    using typename Base::time_t;
+
+    HyQLinearizerT();
+    HyQLinearizerT* clone() const override { return new HyQLinearizerT(*this); }
     void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
                                    StateVectorT& dx) override;
 
 private:
     void linearize(const StateVectorT& x, const ControlVectorT& u, const time_t& t) override;
-    void pack(const StateVectorT& x, const ControlVectorT& u, const time_t& t);
 
     Eigen::Matrix<double, 49, 1> z_;
     Eigen::VectorXd work_, nonZeros_;
 };
+using HyQLinearizer = HyQLinearizerT<36, 12>;
+extern template class HyQLinearizerT<36, 12>;
+extern template class HyQLinearizerT<Eigen::Dynamic, Eigen::Dynamic>;
+
+/**
+ * @brief HyQ's dynamics with contacts, x' = f(x, u), from the ahead-of-time generated code: the
+ * same function as HyQ::system() (to rounding) at a fraction of the cost, for rollouts.
+ * Usage: `auto sys = std::make_shared<ct::models::HyQGeneratedSystem<>>();`
+ */
+template <int STATE_DIM = 36, int CONTROL_DIM = 12>
+class HyQGeneratedSystem : public core::ControlledSystem<STATE_DIM, CONTROL_DIM, double> {
+public:
+    using Base = core::ControlledSystem<STATE_DIM, CONTROL_DIM, double>;
+    using typename Base::ControlVectorT;
+    using typename Base::StateVectorT;
+    using typename Base::time_t;
+
+    HyQGeneratedSystem();
+    HyQGeneratedSystem* clone() const override { return new HyQGeneratedSystem(*this); }
+    void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
+                                   StateVectorT& dx) override;
+
+private:
+    Eigen::Matrix<double, 49, 1> z_;
+    Eigen::VectorXd work_;
+};
+extern template class HyQGeneratedSystem<36, 12>;
+extern template class HyQGeneratedSystem<Eigen::Dynamic, Eigen::Dynamic>;
 
 /**
  * @brief HyQ's floating-base ABA and RNEA from ahead-of-time generated code, with the input

@@ -6,7 +6,9 @@
 
 #include "HyA.h"
 #include "HyQ.h"
+#include "HyQClosedLoop.h"
 #include "HyQGenerated.h"
+#include "HyQNmpc.h"
 #include "InvertedPendulum.h"
 #include "ModelPaths.h"
 #include "Quadrotor.h"

@@ -46,7 +46,8 @@ void GNRiccatiSolver<N, M>::regularize(int k) {
     const Eigen::Index m = H_.rows();
     if (settings_.fixedHessianCorrection) {
         Hreg_ = H_;
-        if (settings_.epsilon > 0.0)
+        hessianShifted_ = settings_.epsilon > 0.0;
+        if (hessianShifted_)
             Hreg_.diagonal().array() += settings_.epsilon;
         if (settings_.recordSmallestEigenvalue) {
             eig_.compute(H_, Eigen::EigenvaluesOnly);
@@ -58,6 +59,7 @@ void GNRiccatiSolver<N, M>::regularize(int k) {
         const auto& lambda = eig_.eigenvalues();
         this->smallestEigenvalue_ = std::min(this->smallestEigenvalue_, lambda.minCoeff());
         const auto& V = eig_.eigenvectors();
+        hessianShifted_ = lambda.minCoeff() < settings_.epsilon;
         Hreg_.setZero();
         for (Eigen::Index i = 0; i < m; ++i) {
             const double l = std::max(lambda(i), settings_.epsilon);
@@ -121,19 +123,21 @@ void GNRiccatiSolver<N, M>::solve() {
         llt_.solveInPlace(lv);
         lv = -lv;
 
+        // S = Q + A'SA + L'HL + L'G + G'L, symmetric: only its lower triangle is computed. With
+        // L = -Hreg^-1 G the last three terms are L'G + L'(H - Hreg)L, which is L'G alone when
+        // the regularisation left H unchanged.
         auto& S = S_[i];
         S = p.Q_[i];
-        S.noalias() += A.transpose() * SA_;
-        HL_.noalias() = H_ * L;
-        S.noalias() += L.transpose() * HL_;
-        S.noalias() += L.transpose() * G_;
-        S.noalias() += G_.transpose() * L;
-        for (Eigen::Index r = 0; r < S.rows(); ++r)
-            for (Eigen::Index c = 0; c < r; ++c) {
-                const double v = 0.5 * (S(r, c) + S(c, r));
-                S(r, c) = v;
-                S(c, r) = v;
-            }
+        S.template triangularView<Eigen::Lower>() += A.transpose() * SA_;
+        if (hessianShifted_) {
+            HL_ = G_;
+            HL_.noalias() += H_ * L;
+            HL_.noalias() -= Hreg_ * L;
+            S.template triangularView<Eigen::Lower>() += L.transpose() * HL_;
+        } else {
+            S.template triangularView<Eigen::Lower>() += L.transpose() * G_;
+        }
+        S.template triangularView<Eigen::StrictlyUpper>() = S.transpose();
 
         Hl_.noalias() = H_ * lv;
         auto& s = sv_[i];

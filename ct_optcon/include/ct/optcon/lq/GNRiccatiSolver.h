@@ -67,6 +67,7 @@ private:
     StateControlMatrixT SB_;
     StateVectorT Sb_;
     ControlMatrixT H_, Hreg_;
+    bool hessianShifted_ = false;  // Hreg_ != H_ at the current stage
     FeedbackMatrixT G_, HL_;
     ControlVectorT g_, Hl_;
     Eigen::LLT<ControlMatrixT> llt_;

@@ -106,3 +106,10 @@ private:
 }  // namespace ct
 
 #include "MPC-impl.h"
+
+namespace ct {
+namespace optcon {
+// Compiled once in libct_optcon (src/Instantiations.cpp).
+extern template class MPC<NLOptConSolver<Eigen::Dynamic, Eigen::Dynamic>>;
+}  // namespace optcon
+}  // namespace ct

@@ -1,0 +1,94 @@
+#pragma once
+
+#include <memory>
+
+#include <ct/optcon/costfunction/CostFunctionAnalytical.h>
+#include <ct/optcon/mpc/MPC.h>
+#include <ct/optcon/nloc/NLOptConSolver.h>
+
+namespace ct {
+namespace models {
+
+//! Horizon, step and weights of HyQ's whole-body NMPC (diagonal weights, per unit of error).
+struct HyQNmpcSettings {
+    double horizon = 0.5;  //!< s
+    double dt = 0.005;     //!< s, one stage and one MPC cycle
+    int nThreads = 1;
+    double wOrientation = 2000.0;     //!< roll, pitch, yaw (rad)
+    double wPosition = 2000.0;        //!< x, y, z (m)
+    double wJoints = 20.0;            //!< joint angles (rad)
+    double wAngularVelocity = 10.0;   //!< base, body frame (rad/s)
+    double wLinearVelocity = 50.0;    //!< base, body frame (m/s)
+    double wJointVelocities = 0.5;    //!< rad/s
+    double wTorques = 2e-3;           //!< Nm, about the torques that hold the stance
+    double finalWeightFactor = 10.0;  //!< the final cost is this times the stage weights
+    //! How A_k, B_k of a stage come from the continuous Jacobians (see NLOptConSettings).
+    optcon::NLOptConSettings::APPROXIMATION discretization =
+        optcon::NLOptConSettings::APPROXIMATION::FORWARD_EULER;
+    bool useSensitivityIntegrator = false;  //!< exact Jacobians of the RK4 step (4x the work)
+
+    //! Throws a ct::Error naming the first bad value.
+    void validate() const;
+};
+
+/**
+ * @brief Whole-body NMPC of the HyQ quadruped through its soft contacts: the optimal control
+ * problem min dt sum_k |x_k - x_ref|_Q^2 + |u_k - u_eq|_R^2 + |x_K - x_ref|_Qf^2 on the 36-state
+ * model with code-generated (ahead-of-time) dynamics and Jacobians, solved by GNMS with one
+ * iteration per cycle (real-time iteration) in the dynamic-size solver of libct_optcon.
+ *
+ * The reference is an equilibrium: standing (x_eq, u_eq), or a squat (squatEquilibrium()).
+ * Usage: `HyQNmpc nmpc; auto mpc = nmpc.makeMpc(x0); mpc->setInitialGuess(nmpc.standingGuess());`
+ */
+class HyQNmpc {
+public:
+    static constexpr int Dyn = Eigen::Dynamic;
+    using Problem = optcon::ContinuousOptConProblem<Dyn, Dyn>;
+    using Solver = optcon::NLOptConSolver<Dyn, Dyn>;
+    using Mpc = optcon::MPC<Solver>;
+    using Policy = core::StateFeedbackController<Dyn, Dyn>;
+    using Cost = optcon::CostFunctionAnalytical<Dyn, Dyn>;
+
+    //! A state and input at which HyQ rests on its four feet: f(x_eq, u_eq) = 0.
+    struct Equilibrium {
+        Eigen::VectorXd x, u;
+    };
+    /**
+     * Standing still in the nominal stance: solves f(x, u) = 0 for the trunk's roll, pitch and
+     * height and the 12 torques (Gauss-Newton on the generated Jacobians). Throws a ct::Error if
+     * no equilibrium is found within 1e-9 (m/s^2 and rad/s^2).
+     */
+    static Equilibrium standingEquilibrium(double heightGuess = 0.55);
+    //! The equilibrium with the joints at `joints` (roll, pitch, height and torques solved for).
+    static Equilibrium equilibrium(const Eigen::VectorXd& joints, double heightGuess);
+    /**
+     * Squatting `depth` metres below the stance with the feet where they stand: the joints from
+     * inverse kinematics of the four feet (Newton on the foot Jacobians), then the equilibrium.
+     */
+    static Equilibrium squatEquilibrium(const Equilibrium& stance, double depth);
+
+    explicit HyQNmpc(const HyQNmpcSettings& settings = HyQNmpcSettings());
+
+    const HyQNmpcSettings& settings() const { return settings_; }
+    const Equilibrium& equilibrium() const { return equilibrium_; }
+    int numStages() const { return K_; }
+
+    //! The stage and final tracking cost around the reference (x_ref, u_ref).
+    std::shared_ptr<Cost> cost(const Equilibrium& reference) const;
+    Problem problem(const Eigen::VectorXd& x0) const;
+    //! GNMS, one iteration per cycle, RK4 stages of dt, forward-Euler sensitivities, no line
+    //! search (the real-time iteration takes the full step).
+    optcon::NLOptConSettings solverSettings() const;
+    optcon::mpc_settings mpcSettings() const;
+    std::unique_ptr<Mpc> makeMpc(const Eigen::VectorXd& x0) const;
+    //! K stages of (x_eq, u_eq) with zero gains.
+    Policy standingGuess() const;
+
+private:
+    HyQNmpcSettings settings_;
+    Equilibrium equilibrium_;
+    int K_;
+};
+
+}  // namespace models
+}  // namespace ct

@@ -1,0 +1,182 @@
+// HyQ's whole-body NMPC: the equilibria it regulates to, and the closed loop against the templated
+// model on a finer step (stand through a sideways push; squat and rise).
+#include <gtest/gtest.h>
+
+#include <ct/models/HyQ.h>
+#include <ct/models/HyQClosedLoop.h>
+#include <ct/models/HyQGenerated.h>
+#include <ct/rbd/algorithm/Kinematics.h>
+
+using namespace ct::models;
+
+namespace {
+//! The templated model's (not the generated code's) accelerations at (x, u).
+Eigen::Matrix<double, 18, 1> accelerations(const HyQNmpc::Equilibrium& e) {
+    auto hyq = HyQ::system();
+    Eigen::Matrix<double, 36, 1> dx;
+    hyq->computeControlledDynamics(Eigen::Matrix<double, 36, 1>(e.x), 0.0,
+                                   Eigen::Matrix<double, 12, 1>(e.u), dx);
+    return dx.tail<18>();
+}
+
+std::vector<Eigen::Vector3d> feet(const Eigen::VectorXd& x) {
+    auto hyq = HyQ::system();
+    const auto& model = hyq->model();
+    ct::rbd::RigidBodyData<double> data(model);
+    ct::rbd::forwardKinematics(model, data, hyq->basePose(Eigen::Matrix<double, 36, 1>(x)),
+                               Eigen::VectorXd(x.segment<12>(6)));
+    std::vector<Eigen::Vector3d> p;
+    for (const char* f : HyQ::footFrames())
+        p.push_back(ct::rbd::framePose(model, data, model.frameId(f)).translation());
+    return p;
+}
+}  // namespace
+
+TEST(HyQNmpc, StandingEquilibriumIsAtRestOnBothModels) {
+    const auto eq = HyQNmpc::standingEquilibrium();
+    // Solved on the generated code to 1e-9; the templated model agrees to rounding.
+    EXPECT_LT(accelerations(eq).cwiseAbs().maxCoeff(), 1e-7);
+    EXPECT_TRUE(eq.x.tail<18>().isZero(0.0));
+    EXPECT_NEAR(eq.x(5), 0.547, 0.01);  // the stance height with ~1.4 cm of contact compression
+    // Left-right symmetry of the torques (HAA and the sagittal joints of mirrored legs).
+    EXPECT_NEAR(eq.u(0), -eq.u(6), 1e-9);
+    EXPECT_NEAR(eq.u(1), eq.u(7), 1e-9);
+    EXPECT_NEAR(eq.u(2), eq.u(8), 1e-9);
+    // The four feet carry the weight.
+    auto hyq = HyQ::system();
+    Eigen::Matrix<double, 36, 1> dx;
+    hyq->computeControlledDynamics(Eigen::Matrix<double, 36, 1>(eq.x), 0.0,
+                                   Eigen::Matrix<double, 12, 1>(eq.u), dx);
+    double total = 0.0;
+    for (const auto& f : hyq->contactForces())
+        total += f(2);
+    EXPECT_NEAR(total, HyQ::model().totalMass() * 9.81, 1e-6);
+}
+
+TEST(HyQNmpc, SquatKeepsTheFeetWhereTheyStand) {
+    const auto stand = HyQNmpc::standingEquilibrium();
+    const auto squat = HyQNmpc::squatEquilibrium(stand, 0.08);
+    EXPECT_LT(accelerations(squat).cwiseAbs().maxCoeff(), 1e-7);
+    // The same weight compresses the same springs: the trunk is 8 cm lower (to the tiny change
+    // of the pitch), and the knees bend further.
+    EXPECT_NEAR(squat.x(5), stand.x(5) - 0.08, 1e-3);
+    EXPECT_LT(std::abs(squat.x(8)), std::abs(stand.x(8)) + 0.5);
+    EXPECT_GT(std::abs(squat.x(8)), std::abs(stand.x(8)) + 0.1);
+    const auto a = feet(stand.x), b = feet(squat.x);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_LT((a[i] - b[i]).norm(), 2e-3) << "foot " << i;  // the springs' compression shifts
+}
+
+TEST(HyQNmpc, StandsThroughASidewaysPush) {
+    HyQNmpc nmpc;
+    HyQScenario scenario;
+    scenario.duration = 1.2;
+    scenario.pushTime = 0.2;
+    scenario.pushVelocity = Eigen::Vector3d(0.0, 0.3, 0.0);  // 26 N s on 86 kg
+    scenario.squatEnd = scenario.squatStart;
+    HyQClosedLoop loop(nmpc, scenario);
+    const auto r = loop.run();
+    EXPECT_EQ(r.failures, 0);
+    EXPECT_EQ(r.cycles, 240);
+    EXPECT_GT(r.maxBaseError, 0.01);  // the push moved it
+    EXPECT_LT(r.maxBaseError, 0.05);
+    EXPECT_LT(r.finalBaseError, 0.01);
+    EXPECT_LT(r.maxTiltRad, 0.05);
+    // All four feet stay on the ground at the end, carrying the weight.
+    double total = 0.0;
+    for (const auto& f : loop.log().back().contactForces) {
+        EXPECT_GT(f(2), 100.0);
+        total += f(2);
+    }
+    EXPECT_NEAR(total, HyQ::model().totalMass() * 9.81, 50.0);
+    EXPECT_GT(r.rateHzMedian, 0.0);
+    EXPECT_EQ(loop.mpc().timings().numCycles(), 240);
+}
+
+TEST(HyQNmpc, SquatsAndRises) {
+    HyQNmpc nmpc;
+    HyQScenario scenario;
+    scenario.duration = 1.5;
+    scenario.pushTime = -1.0;
+    scenario.squatStart = 0.1;
+    scenario.squatEnd = 0.8;
+    scenario.squatDepth = 0.08;
+    HyQClosedLoop loop(nmpc, scenario);
+    const auto r = loop.run();
+    EXPECT_EQ(r.failures, 0);
+    const double stand = nmpc.equilibrium().x(5);
+    const auto& atBottom = loop.log()[159];  // t = 0.795 s
+    EXPECT_NEAR(atBottom.referenceHeight, stand - 0.08, 2e-3);
+    EXPECT_NEAR(atBottom.x(5), atBottom.referenceHeight, 0.01);
+    EXPECT_NEAR(loop.log().back().x(5), stand, 0.01);
+    EXPECT_LT(r.maxTiltRad, 0.05);
+}
+
+TEST(HyQNmpc, RejectsBadInput) {
+    HyQNmpcSettings s;
+    s.dt = 0.0;
+    EXPECT_THROW(s.validate(), ct::Error);
+    s = HyQNmpcSettings();
+    s.horizon = 0.5013;  // not a whole number of 5 ms stages
+    EXPECT_THROW(HyQNmpc{s}, ct::Error);
+    s = HyQNmpcSettings();
+    s.wTorques = -1.0;
+    EXPECT_THROW(HyQNmpc{s}, ct::Error);
+    s = HyQNmpcSettings();
+    s.nThreads = 0;
+    EXPECT_THROW(s.validate(), ct::Error);
+    EXPECT_THROW(HyQNmpc::standingEquilibrium(1.5), ct::Error);
+    const auto stand = HyQNmpc::standingEquilibrium();
+    EXPECT_THROW(HyQNmpc::squatEquilibrium(stand, 0.5), ct::Error);
+    EXPECT_THROW(HyQNmpc::equilibrium(Eigen::VectorXd::Zero(11), 0.55), ct::Error);
+
+    HyQNmpc nmpc;
+    HyQNmpc::Equilibrium bad{Eigen::VectorXd::Zero(35), Eigen::VectorXd::Zero(12)};
+    EXPECT_THROW(nmpc.cost(bad), ct::Error);
+    bad.x = stand.x;
+    bad.x(3) = std::nan("");
+    EXPECT_THROW(nmpc.cost(bad), ct::Error);
+    HyQScenario scenario;
+    scenario.plantSubsteps = 0;
+    EXPECT_THROW(HyQClosedLoop(nmpc, scenario), ct::Error);
+    scenario = HyQScenario();
+    scenario.duration = -1.0;
+    EXPECT_THROW(HyQClosedLoop(nmpc, scenario), ct::Error);
+    scenario = HyQScenario();
+    scenario.pushVelocity(1) = std::nan("");
+    EXPECT_THROW(HyQClosedLoop(nmpc, scenario), ct::Error);
+
+    // The generated system checks its (run-time) sizes.
+    HyQGeneratedSystem<Eigen::Dynamic, Eigen::Dynamic> f;
+    Eigen::VectorXd x = stand.x, u = Eigen::VectorXd::Zero(11), dx;
+    EXPECT_THROW(f.computeControlledDynamics(x, 0.0, u, dx), ct::Error);
+}
+
+TEST(HyQNmpc, DynamicSizeCodeEqualsTheFixedSizeLinearizer) {
+    const auto eq = HyQNmpc::standingEquilibrium();
+    Eigen::Matrix<double, 36, 1> x = eq.x;
+    x(20) = 0.3;
+    x(30) = -1.0;
+    const Eigen::Matrix<double, 12, 1> u = eq.u;
+    HyQLinearizer fixed;
+    HyQLinearizerT<Eigen::Dynamic, Eigen::Dynamic> dynamic;
+    HyQGeneratedSystem<Eigen::Dynamic, Eigen::Dynamic> system;
+    const Eigen::VectorXd xd = x, ud = u;
+    Eigen::VectorXd dxd;
+    Eigen::Matrix<double, 36, 1> dx;
+    fixed.computeControlledDynamics(x, 0.0, u, dx);
+    system.computeControlledDynamics(xd, 0.0, ud, dxd);
+    EXPECT_EQ((dx - dxd).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(
+        (fixed.getDerivativeState(x, u) - dynamic.getDerivativeState(xd, ud)).cwiseAbs().maxCoeff(),
+        0.0);
+    EXPECT_EQ((fixed.getDerivativeControl(x, u) - dynamic.getDerivativeControl(xd, ud))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              0.0);
+    // And the generated f is the templated model's.
+    auto hyq = HyQ::system();
+    Eigen::Matrix<double, 36, 1> dxT;
+    hyq->computeControlledDynamics(x, 0.0, u, dxT);
+    EXPECT_LT((dx - dxT).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + dxT.cwiseAbs().maxCoeff()));
+}
