@@ -30,4 +30,4 @@ target_include_directories(bench_rbd_algorithms PRIVATE ${orocos_kdl_INCLUDE_DIR
 ct_add_benchmark(bench_rbd_derivatives rbd/RbdDerivativesBenchmark.cpp LIBS ct::models)
 
 # MPC cycle rates.
-ct_add_benchmark(bench_mpc mpc/MpcBenchmark.cpp LIBS ct_optcon_test_support)
+ct_add_benchmark(bench_mpc mpc/MpcBenchmark.cpp LIBS ct_optcon_test_support ct::models)

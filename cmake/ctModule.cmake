@@ -15,6 +15,11 @@ function(ct_add_module module)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   ct_set_warnings(${target})
+  if(CT_NATIVE_ARCH)
+    # Public, so that code linking ct gets it too: Eigen's vector width and alignment are part of
+    # the ABI of every function that takes an Eigen object.
+    target_compile_options(${target} PUBLIC -march=native)
+  endif()
   install(TARGETS ${target} EXPORT ctTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -3,7 +3,14 @@
 // threads. The plant moves between cycles (RK4 under the policy), as in a closed loop. Counters:
 // the MPC's own cycle-time median and 99th percentile (rate_hz_median, rate_hz_p99) and the split
 // of the solver iteration into rollout, linearisation, LQ solve and line search.
+//
+// HyQ: whole-body NMPC of the quadruped (36 states, 12 torques, soft contacts), K = 100 stages of
+// 5 ms (0.5 s), one GNMS iteration per cycle on AOT-generated dynamics and Jacobians, closed
+// against the templated model on a 10x finer step for 2.5 s (500 cycles; a 0.3 m/s sideways push
+// at 0.5 s). One benchmark iteration is the whole closed loop; the counters are the medians over
+// its cycles.
 #include <benchmark/benchmark.h>
+#include <ct/models/HyQClosedLoop.h>
 #include <ct/optcon/mpc/MPC.h>
 
 #include "../../tests/optcon/nloc/TestProblems.h"
@@ -61,5 +68,38 @@ BENCHMARK(BM_QuadrotorMpcCycle)
     ->Arg(2)
     ->Iterations(500)
     ->Unit(benchmark::kMicrosecond);
+
+namespace {
+void BM_HyQMpcClosedLoop(benchmark::State& state) {
+    ct::models::HyQNmpcSettings settings;
+    settings.nThreads = static_cast<int>(state.range(0));
+    const ct::models::HyQNmpc nmpc(settings);
+    ct::models::HyQScenario scenario;
+    scenario.duration = 2.5;
+    scenario.pushTime = 0.5;
+    scenario.squatEnd = scenario.squatStart;  // stand and push only
+    ct::models::HyQClosedLoop loop(nmpc, scenario);
+    ct::models::HyQClosedLoop::Result r;
+    for (auto _ : state)
+        r = loop.run();
+    state.counters["rate_hz_median"] = r.rateHzMedian;
+    state.counters["rate_hz_p99"] = r.rateHzP99;
+    state.counters["cycle_us_median"] = 1e6 / r.rateHzMedian;
+    state.counters["rollout_us"] = 1e6 * r.rolloutMedian;
+    state.counters["linearize_us"] = 1e6 * r.linearizationMedian;
+    state.counters["lq_us"] = 1e6 * r.lqSolveMedian;
+    state.counters["linesearch_us"] = 1e6 * r.lineSearchMedian;
+    state.counters["max_base_error_mm"] = 1e3 * r.maxBaseError;
+    state.counters["missed_deadlines"] = r.missedDeadlines;
+    state.counters["failures"] = r.failures;
+}
+}  // namespace
+
+BENCHMARK(BM_HyQMpcClosedLoop)
+    ->Name("HyQ_MPC_K100/GNMS_RTI_closed_loop")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

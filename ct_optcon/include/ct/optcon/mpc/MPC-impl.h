@@ -180,7 +180,7 @@ bool MPC<SOLVER>::finishIteration(const StateVectorT& x, double t, PolicyT& newP
         }
     }
     if (ok) {
-        PolicyT solution = solver_->getSolution();
+        const PolicyT& solution = solver_->getSolution();
         if (!policyIsFinite(solution)) {
             ok = false;
             failure = "the solver returned a non-finite policy";

@@ -268,30 +268,35 @@ void NLOptConSolver<N, M>::setInitialGuess(const PolicyT& initialGuess) {
         throw ct::Error(std::string(where) +
                         ": the initial guess has the wrong state or control "
                         "dimension");
-    Worker& w = *workers_[0];
-    StateVectorT dev(n);
-    for (int k = 0; k < K_; ++k) {
-        if (isShotStart(k))
-            xc_[k] = (k == 0) ? problem_.getInitialState() : xr[k];
-        dev = xc_[k] - xr[k];
-        uc_[k] = uff[k];
-        uc_[k].noalias() += Kfb[k] * dev;
-        const bool lastOfShot = isShotStart(k + 1);
-        StateVectorT& next = lastOfShot ? dc_[k] : xc_[k + 1];
-        try {
-            propagate(w, k, xc_[k], uc_[k], next);
-        } catch (const ct::Error& e) {
-            throw ct::Error(std::string(where) +
-                            ": the rollout of the initial guess failed at "
-                            "stage " +
-                            std::to_string(k) + ": " + e.what());
+    // Shots are independent: they roll out in parallel, each from its own start.
+    const int numShots = (K_ + shotLength_ - 1) / shotLength_;
+    auto shot = [&](int s, int t) {
+        Worker& w = *workers_[static_cast<std::size_t>(t)];
+        const int k0 = s * shotLength_, k1 = std::min(K_, k0 + shotLength_);
+        xc_[k0] = (k0 == 0) ? problem_.getInitialState() : xr[k0];
+        for (int k = k0; k < k1; ++k) {
+            dc_[k] = xc_[k] - xr[k];  // dc_ as scratch for the state deviation
+            uc_[k] = uff[k];
+            uc_[k].noalias() += Kfb[k] * dc_[k];
+            const bool lastOfShot = (k + 1 == k1) && (k1 < K_);
+            StateVectorT& next = lastOfShot ? dc_[k] : xc_[k + 1];
+            try {
+                propagate(w, k, xc_[k], uc_[k], next);
+            } catch (const ct::Error& e) {
+                throw ct::Error(std::string(where) +
+                                ": the rollout of the initial guess failed at "
+                                "stage " +
+                                std::to_string(k) + ": " + e.what());
+            }
+            if (lastOfShot)
+                dc_[k] -= xr[k + 1];
+            else
+                dc_[k].setZero();
+            stageCostC_[k] = stageCost(w, k, xc_[k], uc_[k]);
         }
-        if (lastOfShot)
-            dc_[k] -= xr[k + 1];
-        else
-            dc_[k].setZero();
-        stageCostC_[k] = stageCost(w, k, xc_[k], uc_[k]);
-    }
+    };
+    pool_->run(numShots, shot);
+    Worker& w = *workers_[0];
     stageCostC_[K_] = finalCost(w, xc_[K_]);
     acceptCandidate();
     if (!std::isfinite(cost_))
