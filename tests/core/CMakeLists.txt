@@ -4,6 +4,7 @@ set(CORE_TESTS
   types/TrajectoryCsvWriterTest
   systems/SecondOrderSystemTest
   systems/LinearSystemsTest
+  systems/DynamicSizeSystemTest
   systems/SystemDiscretizerTest
   control/ConstantControllerTest
   control/StateFeedbackControllerTest

@@ -29,6 +29,7 @@
 #include "control/StateFeedbackController.h"
 
 #include "systems/ControlledSystem.h"
+#include "systems/DynamicSizeSystem.h"
 #include "systems/LTISystem.h"
 #include "systems/LinearSystem.h"
 #include "systems/SecondOrderSystem.h"
@@ -56,6 +57,7 @@
 #include "linearization/ADCodegenLinearizer.h"
 #include "linearization/AutoDiffLinearizer.h"
 #include "linearization/DiscreteSystemLinearizer.h"
+#include "linearization/DynamicSizeLinearizer.h"
 #include "linearization/DiscreteSystemLinearizerAD.h"
 #include "linearization/DiscreteSystemLinearizerADCG.h"
 #include "linearization/SystemLinearizer.h"
