@@ -58,14 +58,15 @@ HyQNmpc::Equilibrium HyQNmpc::equilibrium(const Eigen::VectorXd& joints, double 
     // the 15 unknowns meet 15 non-trivial equations.
     const int free[3] = {0, 1, 5};
     Eigen::Matrix<double, 18, 15> J;
+    Eigen::Matrix<double, 36, 36> A;
+    Eigen::Matrix<double, 36, 12> B;
     double residual = 0.0;
     for (int it = 0; it < 50; ++it) {
         f.computeControlledDynamics(x, 0.0, u, dx);
         residual = dx.tail<18>().cwiseAbs().maxCoeff();
         if (residual < 1e-9)
             return {Eigen::VectorXd(x), Eigen::VectorXd(u)};
-        const auto& A = f.getDerivativeState(x, u);
-        const auto& B = f.getDerivativeControl(x, u);
+        f.getDerivatives(A, B, x, u);  // one Jacobian evaluation for both
         for (int j = 0; j < 3; ++j)
             J.col(j) = A.block<18, 1>(18, free[j]);
         J.rightCols<12>() = B.bottomRows<18>();

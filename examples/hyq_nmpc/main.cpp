@@ -8,6 +8,7 @@
 #include <ct/models/HyQClosedLoop.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 using namespace ct::models;
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        std::system(("mkdir -p '" + dir + "'").c_str());
+        std::filesystem::create_directories(dir);
         HyQNmpcSettings settings;
         if (argc > 3)
             settings.nThreads = std::atoi(argv[3]);

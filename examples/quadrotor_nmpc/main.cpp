@@ -11,6 +11,7 @@
 #include <ct/models/Quadrotor.h>
 #include <ct/optcon/optcon.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -110,7 +111,7 @@ int main(int argc, char** argv) {
     try {
         std::filesystem::create_directories(outDir);
         const double dt = 0.02, horizon = 1.0;
-        const int K = static_cast<int>(horizon / dt);
+        const int K = static_cast<int>(std::lround(horizon / dt));
         optcon::NLOptConSettings solver;
         solver.nlocp_algorithm = optcon::NLOptConSettings::GNMS;
         solver.dt = dt;
