@@ -25,6 +25,15 @@ void HyQScenario::validate() const {
             "HyQScenario: squatDepth must be in [0, 0.2] m and the squat times finite, "
             "got a depth of " +
             std::to_string(squatDepth));
+    if (!std::isfinite(jumpTime) || !(jumpHeight > 0.0 && jumpHeight <= 0.3))
+        throw ct::Error("HyQScenario: jumpHeight must be in (0, 0.3] m and jumpTime finite, got " +
+                        std::to_string(jumpHeight) + " m");
+    if (jumpTime >= 0.0 && !(squatStart < jumpTime && jumpTime <= squatEnd && squatDepth > 0.0))
+        throw ct::Error(
+            "HyQScenario: the jump starts from the squat, so squatStart < jumpTime <= squatEnd "
+            "and squatDepth > 0 are needed; got jumpTime " +
+            std::to_string(jumpTime) + " s, squat from " + std::to_string(squatStart) + " to " +
+            std::to_string(squatEnd) + " s, " + std::to_string(squatDepth) + " m deep");
 }
 
 std::string HyQClosedLoop::Result::summaryLine() const {
@@ -39,11 +48,64 @@ HyQClosedLoop::HyQClosedLoop(const HyQNmpc& nmpc, const HyQScenario& scenario)
     : nmpc_(nmpc), scenario_(scenario) {
     scenario_.validate();
     squat_ = HyQNmpc::squatEquilibrium(nmpc_.equilibrium(), scenario_.squatDepth);
+    // Push-off over the squat depth d with a constant acceleration a to the take-off speed v0 of
+    // an arc with apex h: v0 = sqrt(2 g h), time 2 d / v0, a = v0^2 / (2 d).
+    constexpr double g = 9.81;
+    takeoffSpeed_ = std::sqrt(2.0 * g * scenario_.jumpHeight);
+    if (scenario_.squatDepth > 0.0) {
+        pushoffTime_ = 2.0 * scenario_.squatDepth / takeoffSpeed_;
+        pushoffAcceleration_ = takeoffSpeed_ / pushoffTime_;
+    }
+    flightTime_ = 2.0 * takeoffSpeed_ / g;
 }
 
-const HyQNmpc::Equilibrium& HyQClosedLoop::reference(double t) const {
-    const bool squatting = scenario_.squatEnd > scenario_.squatStart && t >= scenario_.squatStart &&
-                           t < scenario_.squatEnd;
+const HyQNmpc::Mpc& HyQClosedLoop::mpc() const {
+    if (!mpc_)
+        throw ct::Error("HyQClosedLoop::mpc: call run() first");
+    return *mpc_;
+}
+
+void HyQClosedLoop::crouch(double depth, double verticalVelocity, double torqueScale,
+                           HyQNmpc::Equilibrium& out) const {
+    const HyQNmpc::Equilibrium& stand = nmpc_.equilibrium();
+    const double d = scenario_.squatDepth, s = depth / d;  // 0 standing, 1 in the squat
+    out = stand;
+    out.x(5) -= depth;
+    out.x.segment<12>(6) += s * (squat_.x.segment<12>(6) - stand.x.segment<12>(6));
+    out.x(23) = verticalVelocity;  // level trunk: the body-frame z is the world's
+    out.x.segment<12>(24) =
+        (-verticalVelocity / d) * (squat_.x.segment<12>(6) - stand.x.segment<12>(6));
+    out.u = torqueScale * (stand.u + s * (squat_.u - stand.u));
+}
+
+HyQNmpc::Equilibrium HyQClosedLoop::referenceAt(double t) const {
+    const HyQScenario& sc = scenario_;
+    constexpr double g = 9.81;
+    HyQNmpc::Equilibrium ref;
+    if (sc.jumpTime >= 0.0 && t >= sc.jumpTime) {
+        const double d = sc.squatDepth, v0 = takeoffSpeed_, a = pushoffAcceleration_;
+        const double scale = (g + a) / g;  // the legs carry the weight and the acceleration
+        double tau = t - sc.jumpTime;
+        if (tau < pushoffTime_) {
+            crouch(d - 0.5 * a * tau * tau, a * tau, scale, ref);
+            return ref;
+        }
+        tau -= pushoffTime_;
+        if (tau < flightTime_) {
+            ref = nmpc_.equilibrium();
+            ref.x(5) += v0 * tau - 0.5 * g * tau * tau;
+            ref.x(23) = v0 - g * tau;
+            ref.u.setZero();  // nothing to carry in the air
+            return ref;
+        }
+        tau -= flightTime_;
+        if (tau < pushoffTime_) {
+            crouch(v0 * tau - 0.5 * a * tau * tau, -v0 + a * tau, scale, ref);
+            return ref;
+        }
+        return nmpc_.equilibrium();
+    }
+    const bool squatting = sc.squatEnd > sc.squatStart && t >= sc.squatStart && t < sc.squatEnd;
     return squatting ? squat_ : nmpc_.equilibrium();
 }
 
@@ -51,7 +113,19 @@ HyQClosedLoop::Result HyQClosedLoop::run() {
     const double dt = nmpc_.settings().dt;
     const int cycles = static_cast<int>(std::lround(scenario_.duration / dt));
     const Eigen::VectorXd x0 = nmpc_.equilibrium().x;
-    mpc_ = nmpc_.makeMpc(x0);
+    // The whole scenario's reference, one sample per stage, past the end by a horizon: the MPC
+    // scores each stage at its own time, so it sees the squat and the jump coming.
+    core::StateVectorArray<Eigen::Dynamic> xs;
+    core::ControlVectorArray<Eigen::Dynamic> us;
+    const int samples = cycles + nmpc_.numStages() + 2;
+    for (int i = 0; i < samples; ++i) {
+        const HyQNmpc::Equilibrium r = referenceAt(i * dt);
+        xs.push_back(r.x);
+        us.push_back(r.u);
+    }
+    mpc_ = nmpc_.makeMpc(
+        x0, nmpc_.trackingCost(core::StateTrajectory<Eigen::Dynamic>(xs, dt, 0.0, core::LIN),
+                               core::ControlTrajectory<Eigen::Dynamic>(us, dt, 0.0, core::LIN)));
     mpc_->setInitialGuess(nmpc_.standingGuess());
     auto plant = HyQ::system();
 
@@ -60,9 +134,10 @@ HyQClosedLoop::Result HyQClosedLoop::run() {
     Eigen::Matrix<double, 12, 1> u;
     HyQNmpc::Policy policy;
     double tPolicy = 0.0;
-    const HyQNmpc::Equilibrium* ref = &reference(0.0);
     bool pushed = false;
     Result result;
+    double flight = 0.0;
+    const double standingHeight = x0(5);
     log_.clear();
     log_.reserve(static_cast<std::size_t>(cycles));
 
@@ -77,11 +152,8 @@ HyQClosedLoop::Result HyQClosedLoop::run() {
             x.segment<3>(21) += R.transpose() * scenario_.pushVelocity;  // v_B, body frame
             pushed = true;
         }
-        if (&reference(t) != ref) {
-            ref = &reference(t);
-            mpc_->getSolver().changeCostFunction(nmpc_.cost(*ref));
-        }
-        const double zRef = ref->x(5);
+        const HyQNmpc::Equilibrium ref = referenceAt(t);
+        const double zRef = ref.x(5);
         const auto t0 = std::chrono::steady_clock::now();
         mpc_->prepareIteration(t);
         xDyn = x;
@@ -124,10 +196,17 @@ HyQClosedLoop::Result HyQClosedLoop::run() {
         if (!x.allFinite())
             throw ct::Error("HyQClosedLoop: the simulated state is not finite at t = " +
                             std::to_string(t + dt) + " s");
-        const Eigen::Vector3d pRef = ref->x.segment<3>(3);
+        const Eigen::Vector3d pRef = referenceAt(t + dt).x.segment<3>(3);
         result.maxBaseError = std::max(result.maxBaseError, (x.segment<3>(3) - pRef).norm());
         result.maxTiltRad = std::max(result.maxTiltRad, x.head<2>().cwiseAbs().maxCoeff());
         result.finalBaseError = (x.segment<3>(3) - pRef).norm();
+        result.apexHeight = std::max(result.apexHeight, x(5) - standingHeight);
+        result.maxTorque = std::max(result.maxTorque, s.u.cwiseAbs().maxCoeff());
+        bool airborne = true;
+        for (const Eigen::Vector3d& fc : s.contactForces)
+            airborne = airborne && fc.norm() < 1.0;
+        flight = airborne ? flight + dt : 0.0;
+        result.longestFlight = std::max(result.longestFlight, flight);
         log_.push_back(s);
     }
     const auto& timings = mpc_->timings();

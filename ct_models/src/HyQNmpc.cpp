@@ -1,6 +1,7 @@
 #include <ct/models/HyQ.h>
 #include <ct/models/HyQGenerated.h>
 #include <ct/models/HyQNmpc.h>
+#include <ct/optcon/costfunction/term/TermQuadTracking.h>
 #include <ct/optcon/costfunction/term/TermQuadratic.h>
 #include <ct/rbd/algorithm/Kinematics.h>
 
@@ -101,20 +102,21 @@ HyQNmpc::Equilibrium HyQNmpc::squatEquilibrium(const Equilibrium& stance, double
     base.translation().z() -= depth;
     Eigen::Matrix<double, 12, 12> J;
     Eigen::Matrix<double, 12, 1> e;
-    for (int it = 0; it < 50; ++it) {
+    bool converged = false;
+    for (int it = 0; it < 50 && !converged && q.allFinite(); ++it) {
         for (std::size_t i = 0; i < feet.size(); ++i) {
             const int r = 3 * static_cast<int>(i);
             const Eigen::MatrixXd& Jf = rbd::frameJacobian(model, data, base, q, feet[i]);
             J.middleRows<3>(r) = Jf.block(3, 6, 3, 12);
             e.segment<3>(r) = targets[i] - rbd::framePose(model, data, feet[i]).translation();
         }
-        if (e.cwiseAbs().maxCoeff() < 1e-12)
-            break;
-        q += J.colPivHouseholderQr().solve(e);
-        if (!q.allFinite() || it == 49)
-            throw ct::Error("HyQNmpc::squatEquilibrium: the feet cannot stay put " +
-                            std::to_string(depth) + " m lower (inverse kinematics failed)");
+        converged = e.cwiseAbs().maxCoeff() < 1e-12;
+        if (!converged)
+            q += J.colPivHouseholderQr().solve(e);
     }
+    if (!converged)
+        throw ct::Error("HyQNmpc::squatEquilibrium: the feet cannot stay put " +
+                        std::to_string(depth) + " m lower (inverse kinematics failed)");
     return equilibrium(q, stance.x(5) - depth);
 }
 
@@ -124,31 +126,56 @@ HyQNmpc::HyQNmpc(const HyQNmpcSettings& settings)
     K_ = static_cast<int>(std::lround(settings_.horizon / settings_.dt));
 }
 
-std::shared_ptr<HyQNmpc::Cost> HyQNmpc::cost(const Equilibrium& reference) const {
-    const Eigen::VectorXd& xRef = reference.x;
-    core::checkSize(xRef, 36, "HyQNmpc::cost", "reference state");
-    core::checkFinite(xRef, "HyQNmpc::cost", "reference state");
-    core::checkSize(reference.u, 12, "HyQNmpc::cost", "reference torques");
-    core::checkFinite(reference.u, "HyQNmpc::cost", "reference torques");
+void HyQNmpc::weights(Eigen::MatrixXd& Q, Eigen::MatrixXd& R) const {
     const HyQNmpcSettings& s = settings_;
     Eigen::VectorXd q(36);
     q << Eigen::VectorXd::Constant(3, s.wOrientation), Eigen::VectorXd::Constant(3, s.wPosition),
         Eigen::VectorXd::Constant(12, s.wJoints), Eigen::VectorXd::Constant(3, s.wAngularVelocity),
         Eigen::VectorXd::Constant(3, s.wLinearVelocity),
         Eigen::VectorXd::Constant(12, s.wJointVelocities);
-    const Eigen::MatrixXd Q = q.asDiagonal(),
-                          R = Eigen::VectorXd::Constant(12, s.wTorques).asDiagonal();
+    Q = q.asDiagonal();
+    R = Eigen::VectorXd::Constant(12, s.wTorques).asDiagonal();
+}
+
+std::shared_ptr<HyQNmpc::Cost> HyQNmpc::cost(const Equilibrium& reference) const {
+    const Eigen::VectorXd& xRef = reference.x;
+    core::checkSize(xRef, 36, "HyQNmpc::cost", "reference state");
+    core::checkFinite(xRef, "HyQNmpc::cost", "reference state");
+    core::checkSize(reference.u, 12, "HyQNmpc::cost", "reference torques");
+    core::checkFinite(reference.u, "HyQNmpc::cost", "reference torques");
+    Eigen::MatrixXd Q, R;
+    weights(Q, R);
     auto cost = std::make_shared<Cost>(36, 12);
     using Term = optcon::TermQuadratic<Dyn, Dyn>;
     cost->addIntermediateTerm(std::make_shared<Term>(Q, R, xRef, reference.u, "tracking"));
-    cost->addFinalTerm(std::make_shared<Term>(
-        s.finalWeightFactor * Q, Eigen::MatrixXd::Zero(12, 12), xRef, reference.u, "final"));
+    cost->addFinalTerm(std::make_shared<Term>(settings_.finalWeightFactor * Q,
+                                              Eigen::MatrixXd::Zero(12, 12), xRef, reference.u,
+                                              "final"));
+    return cost;
+}
+
+std::shared_ptr<HyQNmpc::Cost> HyQNmpc::trackingCost(
+    const core::StateTrajectory<Dyn>& xRef, const core::ControlTrajectory<Dyn>& uRef) const {
+    Eigen::MatrixXd Q, R;
+    weights(Q, R);
+    auto cost = std::make_shared<Cost>(36, 12);
+    using Term = optcon::TermQuadTracking<Dyn, Dyn>;  // checks sizes and finiteness
+    cost->addIntermediateTerm(std::make_shared<Term>(Q, R, xRef, uRef, "tracking"));
+    cost->addFinalTerm(std::make_shared<Term>(settings_.finalWeightFactor * Q,
+                                              Eigen::MatrixXd::Zero(12, 12), xRef, uRef, "final"));
     return cost;
 }
 
 HyQNmpc::Problem HyQNmpc::problem(const Eigen::VectorXd& x0) const {
-    return Problem(settings_.horizon, x0, std::make_shared<HyQGeneratedSystem<Dyn, Dyn>>(),
-                   cost(equilibrium_), std::make_shared<HyQLinearizerT<Dyn, Dyn>>());
+    return problem(x0, cost(equilibrium_));
+}
+
+HyQNmpc::Problem HyQNmpc::problem(const Eigen::VectorXd& x0,
+                                  const std::shared_ptr<Cost>& cost) const {
+    if (!cost)
+        throw ct::Error("HyQNmpc::problem: the cost is null");
+    return Problem(settings_.horizon, x0, std::make_shared<HyQGeneratedSystem<Dyn, Dyn>>(), cost,
+                   std::make_shared<HyQLinearizerT<Dyn, Dyn>>());
 }
 
 optcon::NLOptConSettings HyQNmpc::solverSettings() const {
@@ -166,7 +193,8 @@ optcon::NLOptConSettings HyQNmpc::solverSettings() const {
     s.epsilon = 0.0;
     s.fixedHessianCorrection = true;
     s.nThreads = settings_.nThreads;
-    s.lineSearchSettings.type = optcon::LineSearchSettings::TYPE::NONE;
+    s.lineSearchSettings.type = settings_.lineSearch ? optcon::LineSearchSettings::TYPE::SIMPLE
+                                                     : optcon::LineSearchSettings::TYPE::NONE;
     s.printSummary = false;
     return s;
 }
@@ -181,7 +209,12 @@ optcon::mpc_settings HyQNmpc::mpcSettings() const {
 }
 
 std::unique_ptr<HyQNmpc::Mpc> HyQNmpc::makeMpc(const Eigen::VectorXd& x0) const {
-    return std::make_unique<Mpc>(problem(x0), solverSettings(), mpcSettings());
+    return makeMpc(x0, cost(equilibrium_));
+}
+
+std::unique_ptr<HyQNmpc::Mpc> HyQNmpc::makeMpc(const Eigen::VectorXd& x0,
+                                               const std::shared_ptr<Cost>& cost) const {
+    return std::make_unique<Mpc>(problem(x0, cost), solverSettings(), mpcSettings());
 }
 
 HyQNmpc::Policy HyQNmpc::standingGuess() const {

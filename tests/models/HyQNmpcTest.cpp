@@ -1,5 +1,5 @@
 // HyQ's whole-body NMPC: the equilibria it regulates to, and the closed loop against the templated
-// model on a finer step (stand through a sideways push; squat and rise).
+// model on a finer step (stand through a sideways push; squat and rise; squat jump).
 #include <gtest/gtest.h>
 
 #include <ct/models/HyQ.h>
@@ -96,20 +96,83 @@ TEST(HyQNmpc, StandsThroughASidewaysPush) {
 TEST(HyQNmpc, SquatsAndRises) {
     HyQNmpc nmpc;
     HyQScenario scenario;
-    scenario.duration = 1.5;
+    scenario.duration = 1.6;
     scenario.pushTime = -1.0;
     scenario.squatStart = 0.1;
-    scenario.squatEnd = 0.8;
+    scenario.squatEnd = 1.0;
     scenario.squatDepth = 0.08;
     HyQClosedLoop loop(nmpc, scenario);
     const auto r = loop.run();
     EXPECT_EQ(r.failures, 0);
     const double stand = nmpc.equilibrium().x(5);
-    const auto& atBottom = loop.log()[159];  // t = 0.795 s
+    // The MPC sees the reference steps half a second ahead and moves early: halfway through the
+    // squat it is down, at its end on its way up.
+    EXPECT_LT(loop.log()[10].x(5), stand - 1e-3);  // t = 0.05 s, before the step at 0.1 s
+    const auto& atBottom = loop.log()[100];        // t = 0.5 s
     EXPECT_NEAR(atBottom.referenceHeight, stand - 0.08, 2e-3);
     EXPECT_NEAR(atBottom.x(5), atBottom.referenceHeight, 0.01);
+    EXPECT_GT(loop.log()[199].x(5), atBottom.x(5) + 0.01);  // t = 0.995 s
     EXPECT_NEAR(loop.log().back().x(5), stand, 0.01);
     EXPECT_LT(r.maxTiltRad, 0.05);
+}
+
+TEST(HyQNmpc, JumpReferenceIsABallisticArcFromTheSquat) {
+    HyQNmpc nmpc;
+    HyQScenario sc;
+    sc.pushTime = -1.0;
+    sc.squatStart = 0.2;
+    sc.squatEnd = sc.jumpTime = 1.0;
+    sc.squatDepth = 0.1;
+    sc.jumpHeight = 0.08;
+    HyQClosedLoop loop(nmpc, sc);
+    const double stand = nmpc.equilibrium().x(5), g = 9.81;
+    const double v0 = std::sqrt(2 * g * 0.08), pushoff = 2 * 0.1 / v0, flight = 2 * v0 / g;
+    EXPECT_NEAR(loop.referenceAt(0.999).x(5), stand - 0.1, 2e-3);  // the squat (IK) height
+    const auto takeoff = loop.referenceAt(1.0 + pushoff);
+    EXPECT_NEAR(takeoff.x(5), stand, 1e-9);
+    EXPECT_NEAR(takeoff.x(23), v0, 1e-9);
+    EXPECT_LT((takeoff.x.segment<12>(6) - nmpc.equilibrium().x.segment<12>(6)).norm(), 1e-9);
+    const auto apex = loop.referenceAt(1.0 + pushoff + flight / 2);
+    EXPECT_NEAR(apex.x(5), stand + 0.08, 1e-9);
+    EXPECT_NEAR(apex.x(23), 0.0, 1e-9);
+    EXPECT_EQ(apex.u.norm(), 0.0);
+    EXPECT_NEAR(loop.referenceAt(1.0 + 2 * pushoff + flight - 1e-9).x(5), stand - 0.1, 1e-6);
+    EXPECT_NEAR(loop.referenceAt(3.0).x(5), stand, 1e-12);
+    // The velocities are the derivatives of the positions (central differences), and the height
+    // is continuous through the phases.
+    const double h = 1e-6;
+    for (double t = 1.0 + 1e-3; t < 1.0 + 2 * pushoff + flight; t += 0.01) {
+        const auto a = loop.referenceAt(t - h), b = loop.referenceAt(t + h),
+                   m = loop.referenceAt(t);
+        EXPECT_NEAR((b.x(5) - a.x(5)) / (2 * h), m.x(23), 1e-5) << t;
+        EXPECT_LT(((b.x.segment<12>(6) - a.x.segment<12>(6)) / (2 * h) - m.x.segment<12>(24))
+                      .cwiseAbs()
+                      .maxCoeff(),
+                  1e-5)
+            << t;
+    }
+}
+
+TEST(HyQNmpc, SquatJumps) {
+    HyQNmpc nmpc;
+    HyQScenario sc;
+    sc.duration = 2.0;
+    sc.pushTime = -1.0;
+    sc.squatStart = 0.1;
+    sc.squatEnd = sc.jumpTime = 0.8;
+    sc.squatDepth = 0.1;
+    sc.jumpHeight = 0.08;  // the reference flies 2 v0 / g = 0.255 s
+    HyQClosedLoop loop(nmpc, sc);
+    const auto r = loop.run();
+    EXPECT_EQ(r.failures, 0);
+    EXPECT_GT(r.longestFlight, 0.15);  // all four feet off the ground
+    EXPECT_NEAR(r.apexHeight, 0.08, 0.03);
+    EXPECT_LT(r.maxBaseError, 0.1);
+    EXPECT_LT(r.maxTiltRad, 0.05);
+    // Landed and standing again, on all four feet.
+    EXPECT_LT(r.finalBaseError, 0.01);
+    for (const auto& f : loop.log().back().contactForces)
+        EXPECT_GT(f(2), 100.0);
 }
 
 TEST(HyQNmpc, RejectsBadInput) {
@@ -145,6 +208,13 @@ TEST(HyQNmpc, RejectsBadInput) {
     scenario = HyQScenario();
     scenario.pushVelocity(1) = std::nan("");
     EXPECT_THROW(HyQClosedLoop(nmpc, scenario), ct::Error);
+    scenario = HyQScenario();
+    scenario.jumpTime = 0.5;  // before the squat starts: there is nothing to jump from
+    EXPECT_THROW(HyQClosedLoop(nmpc, scenario), ct::Error);
+    scenario.jumpTime = 2.0;
+    scenario.jumpHeight = 0.0;
+    EXPECT_THROW(HyQClosedLoop(nmpc, scenario), ct::Error);
+    EXPECT_THROW(HyQClosedLoop(nmpc, HyQScenario()).mpc(), ct::Error);  // before run()
 
     // The generated system checks its (run-time) sizes.
     HyQGeneratedSystem<Eigen::Dynamic, Eigen::Dynamic> f;

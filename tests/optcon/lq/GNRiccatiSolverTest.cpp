@@ -106,6 +106,67 @@ TEST(GNRiccatiSolver, RegularisesIndefiniteHessiansOrReportsThem) {
     EXPECT_THROW((GNRiccatiSolver<2, 1>{bad}), ct::Error);
 }
 
+namespace {
+// The textbook recursion with every term written out: H = R + B'SB, G = P + B'SA, L = -Hr^-1 G,
+// S = Q + A'SA + L'HL + L'G + G'L, with Hr the regularised H (shift or eigenvalue floor).
+void expectTextbookRecursion(const LQOCProblem<5, 2>& p, const RiccatiRegularization& reg,
+                             const GNRiccatiSolver<5, 2>& solver) {
+    const int K = p.getNumberOfStages();
+    Eigen::Matrix<double, 5, 5> S = p.Q_[K];
+    Eigen::Matrix<double, 5, 1> sv = p.qv_[K];
+    for (int k = K - 1; k >= 0; --k) {
+        const auto& A = p.A_[k];
+        const auto& B = p.B_[k];
+        const Eigen::Matrix<double, 5, 1> Sb = sv + S * p.b_[k];
+        const Eigen::Matrix2d H = p.R_[k] + B.transpose() * S * B;
+        const Eigen::Matrix<double, 2, 5> G = p.P_[k] + B.transpose() * S * A;
+        const Eigen::Vector2d g = p.rv_[k] + B.transpose() * Sb;
+        Eigen::Matrix2d Hr = H + reg.epsilon * Eigen::Matrix2d::Identity();
+        if (!reg.fixedHessianCorrection) {
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(H);
+            Hr = eig.eigenvectors() * eig.eigenvalues().cwiseMax(reg.epsilon).asDiagonal() *
+                 eig.eigenvectors().transpose();
+        }
+        const Eigen::Matrix<double, 2, 5> L = -Hr.inverse() * G;
+        const Eigen::Vector2d lv = -Hr.inverse() * g;
+        S = p.Q_[k] + A.transpose() * S * A + L.transpose() * H * L + L.transpose() * G +
+            G.transpose() * L;
+        sv = p.qv_[k] + A.transpose() * Sb + G.transpose() * lv + L.transpose() * (g + H * lv);
+        const auto& Sk = solver.getCostToGoHessians()[k];
+        EXPECT_LT((Sk - S).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + S.cwiseAbs().maxCoeff())) << k;
+        EXPECT_EQ((Sk - Sk.transpose()).cwiseAbs().maxCoeff(), 0.0) << k;  // exactly symmetric
+        EXPECT_LT((solver.getFeedback()[k] - L).cwiseAbs().maxCoeff(),
+                  1e-9 * (1.0 + L.cwiseAbs().maxCoeff()))
+            << k;
+        EXPECT_LT((solver.getCostToGoGradients()[k] - sv).cwiseAbs().maxCoeff(),
+                  1e-9 * (1.0 + sv.cwiseAbs().maxCoeff()))
+            << k;
+    }
+}
+}  // namespace
+
+TEST(GNRiccatiSolver, RegularisedBranchesFollowTheTextbookRecursion) {
+    RiccatiRegularization none, shift, floor;
+    shift.epsilon = 0.7;  // H + 0.7 I: L'HL no longer cancels against L'G
+    floor.fixedHessianCorrection = false;
+    floor.epsilon = 0.5;
+    auto definite = randomProblem<5, 2>(10, 5, 2, 11u);
+    auto indefinite = randomProblem<5, 2>(3, 5, 2, 11u);
+    for (auto& R : indefinite->R_)
+        R(1, 1) -= 3.0;  // a direction of negative curvature for the floor to lift
+    const std::pair<std::shared_ptr<LQOCProblem<5, 2>>, RiccatiRegularization> cases[] = {
+        {definite, none}, {definite, shift}, {indefinite, floor}};
+    for (const auto& [problem, reg] : cases) {
+        GNRiccatiSolver<5, 2> solver(reg);
+        solver.setProblem(problem);
+        solver.solve();
+        expectTextbookRecursion(*problem, reg, solver);
+        if (!reg.fixedHessianCorrection) {
+            EXPECT_LT(solver.getSmallestEigenvalue(), 0.0);  // the floor had work to do
+        }
+    }
+}
+
 TEST(GNRiccatiSolver, RejectsConstrainedAndResizedProblems) {
     auto p = randomProblem<2, 1>(5, 2, 1, 4u);
     GNRiccatiSolver<2, 1> solver;

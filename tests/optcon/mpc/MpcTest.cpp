@@ -165,8 +165,52 @@ TEST(MPC, ReproducesTheInfiniteHorizonLQRClosedLoop) {
     }
     EXPECT_LT(x.norm(), 0.25);  // and it converges, as the LQR loop does
     EXPECT_EQ(mpc.timings().numCycles(), 200);
+    EXPECT_EQ(mpc.numShiftedWarmStarts(), 199);  // every cycle after the first, in place
     EXPECT_EQ(mpc.numFailures(), 0);
     EXPECT_FALSE(mpc.timeHorizonReached());
+}
+
+TEST(MPC, TracksATimeVaryingReferenceOnItsOwnClock) {
+    // The reference position steps from 0 to 1 at MPC time 1 s (100 samples of 10 ms, held
+    // after). The MPC's first cycle is at t = 10 s, so its clock reads t - 10.
+    const double dt = 0.01, T = 0.5, tFirst = 10.0;
+    const LQSetup lq(dt);
+    ct::core::StateVectorArray<2> xs;
+    for (int i = 0; i <= 300; ++i)
+        xs.push_back(Eigen::Vector2d(i >= 100 ? 1.0 : 0.0, 0.0));
+    const ct::core::ControlVectorArray<1> us(1, Eigen::Matrix<double, 1, 1>::Zero());
+    const ct::core::StateTrajectory<2> xRef(xs, dt, 0.0, ct::core::LIN);
+    const ct::core::ControlTrajectory<1> uRef(us, dt, 0.0, ct::core::LIN);
+    const Eigen::Matrix2d Q = Eigen::Vector2d(100.0, 1.0).asDiagonal();
+    auto cost = std::make_shared<CostFunctionAnalytical<2, 1>>();
+    cost->addIntermediateTerm(std::make_shared<TermQuadTracking<2, 1>>(Q, lq.R, xRef, uRef));
+    cost->addFinalTerm(std::make_shared<TermQuadTracking<2, 1>>(
+        10.0 * Q, Eigen::Matrix<double, 1, 1>::Zero(), xRef, uRef));
+    auto lti = std::make_shared<ct::core::LTISystem<2, 1>>(lq.A, lq.B);
+    MPC<Solver> mpc(ContinuousOptConProblem<2, 1>(T, Eigen::Vector2d::Zero(), lti, cost, lti),
+                    rtiSettings(dt));
+    mpc.setInitialGuess(zeroGuess(int(T / dt), dt));
+    Eigen::Vector2d x = Eigen::Vector2d::Zero();
+    std::vector<double> position;
+    for (int k = 0; k <= 300; ++k) {
+        const double t = tFirst + k * dt;
+        mpc.prepareIteration(t);
+        EXPECT_NEAR(mpc.getSolver().getCostTimeOffset(), k * dt, 1e-12);
+        Policy policy;
+        double tPolicy = 0;
+        ASSERT_TRUE(mpc.finishIteration(x, t, policy, tPolicy));
+        Eigen::Matrix<double, 1, 1> u;
+        policy.computeControl(x, 0.0, u);
+        x = lq.Ad * x + lq.Bd * u(0);
+        position.push_back(x(0));
+    }
+    // Until the step enters the 0.5 s horizon (MPC time 0.5) nothing moves: the problem is zero.
+    for (int k = 0; k < 49; ++k)
+        EXPECT_EQ(position[static_cast<std::size_t>(k)], 0.0) << k;
+    // Then the MPC previews it and starts early; a second after the step it is there.
+    EXPECT_GT(position[90], 0.05);
+    EXPECT_LT(position[90], 0.9);
+    EXPECT_NEAR(position[300], 1.0, 0.02);
 }
 
 TEST(MPC, FixedFinalTimeShrinksTheHorizonUntilItIsUsedUp) {

@@ -1,5 +1,6 @@
 // Changing the problem under a running solver (what MPC does): a new initial state, a new cost
-// and an invalid horizon leave the solver consistent.
+// and an invalid horizon leave the solver consistent; the in-place warm start (shiftIterate)
+// equals a rollout of the shifted guess.
 #include <gtest/gtest.h>
 
 #include "TestProblems.h"
@@ -62,4 +63,46 @@ TEST(ChangeProblem, AnInvalidHorizonChangesNothing) {
     EXPECT_EQ(solver.getNumStages(), kK);
     EXPECT_EQ(solver.getCost(), cost);
     EXPECT_TRUE(solver.runIteration() || solver.getStatus() == SolverStatus::CONVERGED);
+}
+
+TEST(ChangeProblem, ShiftIterateEqualsTheRolloutOfTheShiftedGuess) {
+    const NLOptConSettings settings = ct_test::tightSettings(NLOptConSettings::GNMS, 1, kDt);
+    NLOptConSolver<2, 1> a(ct_test::pendulumProblem(kK * kDt), settings);
+    EXPECT_FALSE(a.shiftIterate(1));  // no iterate yet
+    a.setInitialGuess(ct_test::pendulumGuess(kK, kDt, true));
+    a.runIteration();  // an iterate with defects (GNMS with gaps, one step)
+    ASSERT_GT(a.getDefectNorm(), 1e-6);
+    const auto x = a.getStates();
+    const auto u = a.getControls();
+    EXPECT_FALSE(a.shiftIterate(0));
+    EXPECT_FALSE(a.shiftIterate(kK));
+    EXPECT_EQ(a.getStates()[0], x[0]);  // unchanged by the refusals
+    const int s = 3;
+    ASSERT_TRUE(a.shiftIterate(s));
+
+    // The same by hand: the guess shifted by s stages, the last values held, rolled out from the
+    // shifted first state.
+    ct::core::StateVectorArray<2> xs;
+    ct::core::ControlVectorArray<1> us;
+    for (int k = 0; k <= kK; ++k)
+        xs.push_back(x[static_cast<std::size_t>(std::min(k + s, kK))]);
+    for (int k = 0; k < kK; ++k)
+        us.push_back(u[static_cast<std::size_t>(std::min(k + s, kK - 1))]);
+    NLOptConSolver<2, 1> b(ct_test::pendulumProblem(kK * kDt), settings);
+    b.changeInitialState(xs[0]);
+    b.setInitialGuess(ct::core::StateFeedbackController<2, 1>(
+        xs, us, ct::core::FeedbackArray<2, 1>(kK, Eigen::Matrix<double, 1, 2>::Zero()), kDt));
+    for (int k = 0; k <= kK; ++k)
+        EXPECT_LT((a.getStates()[k] - b.getStates()[k]).cwiseAbs().maxCoeff(), 1e-12) << k;
+    for (int k = 0; k < kK; ++k)
+        EXPECT_LT(std::abs(a.getControls()[k](0) - b.getControls()[k](0)), 1e-12) << k;
+    EXPECT_NEAR(a.getCost(), b.getCost(), 1e-12 * b.getCost());
+    EXPECT_NEAR(a.getDefectNorm(), b.getDefectNorm(), 1e-12 * b.getDefectNorm());
+    EXPECT_GT(a.getDefectNorm(), 1e-6);  // the overlap kept its gaps
+    // And both iterate on identically from the same initial state (a's problem still starts at
+    // the old x0: its next step would move x_0 there).
+    a.changeInitialState(xs[0]);
+    a.runIteration();
+    b.runIteration();
+    EXPECT_NEAR(a.getCost(), b.getCost(), 1e-9 * b.getCost());
 }

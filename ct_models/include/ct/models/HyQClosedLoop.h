@@ -9,7 +9,7 @@
 namespace ct {
 namespace models {
 
-//! What the closed loop asks of the NMPC: stand, take a push, squat.
+//! What the closed loop asks of the NMPC: stand, take a push, squat, jump out of the squat.
 struct HyQScenario {
     double duration = 3.0;   //!< s
     int plantSubsteps = 10;  //!< RK4 steps of the plant per MPC cycle (dt / substeps each)
@@ -18,6 +18,14 @@ struct HyQScenario {
     Eigen::Vector3d pushVelocity = Eigen::Vector3d(0.0, 0.3, 0.0);
     double squatStart = 1.5, squatEnd = 2.3;  //!< s; squatEnd <= squatStart means no squat
     double squatDepth = 0.08;                 //!< m below the standing height
+    /**
+     * The squat jump, from the squat (which must be on at jumpTime): the reference trunk pushes
+     * off with a constant acceleration to the standing height, flies a ballistic arc with its
+     * apex jumpHeight above it (legs in the stance), lands with the push-off mirrored back into
+     * the squat, then stands up. A negative time means no jump.
+     */
+    double jumpTime = -1.0;    //!< s
+    double jumpHeight = 0.08;  //!< m, the apex of the reference arc above the standing height
 
     //! Throws a ct::Error naming the first bad value.
     void validate() const;
@@ -48,6 +56,9 @@ public:
         double maxBaseError = 0.0;    //!< m, the trunk's position against its reference
         double finalBaseError = 0.0;  //!< m, at the end
         double maxTiltRad = 0.0;      //!< the largest |roll| or |pitch|
+        double longestFlight = 0.0;   //!< s, the longest time with no foot loaded (all < 1 N)
+        double apexHeight = 0.0;      //!< m, the trunk's highest point above the standing height
+        double maxTorque = 0.0;       //!< Nm, the largest |tau| applied
         int missedDeadlines = 0, failures = 0, cycles = 0;
         //! Medians over the cycles (s) of the iteration's phases.
         double rolloutMedian = 0.0, linearizationMedian = 0.0, lqSolveMedian = 0.0,
@@ -56,24 +67,31 @@ public:
         std::string summaryLine() const;
     };
 
+    //! The NMPC is copied; it tracks the scenario's reference (referenceAt) on the MPC's clock.
     HyQClosedLoop(const HyQNmpc& nmpc, const HyQScenario& scenario);
 
     //! Runs the scenario from the standing equilibrium; throws a ct::Error if the plant's state
     //! stops being finite.
     Result run();
     const std::vector<Sample>& log() const { return log_; }
-    const HyQNmpc::Mpc& mpc() const { return *mpc_; }
+    //! Throws a ct::Error before run().
+    const HyQNmpc::Mpc& mpc() const;
+    //! The reference state and torques at time t (stance, squat, the jump's arc).
+    HyQNmpc::Equilibrium referenceAt(double t) const;
     //! One row per cycle: t, base pose, reference height, joints, torques, contact forces, solve
     //! time. Throws a ct::Error if the file cannot be written.
     void writeCsv(const std::string& filename) const;
 
 private:
-    const HyQNmpc::Equilibrium& reference(double t) const;
     double median(double Sample::*field) const;
+    //! The trunk lowered by `depth` below the stance, joints interpolated towards the squat.
+    void crouch(double depth, double verticalVelocity, double torqueScale,
+                HyQNmpc::Equilibrium& out) const;
 
-    const HyQNmpc& nmpc_;
+    HyQNmpc nmpc_;
     HyQScenario scenario_;
     HyQNmpc::Equilibrium squat_;
+    double takeoffSpeed_ = 0.0, pushoffTime_ = 0.0, pushoffAcceleration_ = 0.0, flightTime_ = 0.0;
     std::unique_ptr<HyQNmpc::Mpc> mpc_;
     std::vector<Sample> log_;
 };

@@ -26,6 +26,8 @@ struct HyQNmpcSettings {
     optcon::NLOptConSettings::APPROXIMATION discretization =
         optcon::NLOptConSettings::APPROXIMATION::FORWARD_EULER;
     bool useSensitivityIntegrator = false;  //!< exact Jacobians of the RK4 step (4x the work)
+    //! Backtrack the real-time iteration's step on the merit function (one more rollout per try).
+    bool lineSearch = false;
 
     //! Throws a ct::Error naming the first bad value.
     void validate() const;
@@ -75,16 +77,26 @@ public:
 
     //! The stage and final tracking cost around the reference (x_ref, u_ref).
     std::shared_ptr<Cost> cost(const Equilibrium& reference) const;
+    //! The same weights on time-varying references (TermQuadTracking, linear interpolation).
+    std::shared_ptr<Cost> trackingCost(const core::StateTrajectory<Dyn>& xRef,
+                                       const core::ControlTrajectory<Dyn>& uRef) const;
+    //! The problem from x0 with the standing cost, or with `cost`.
     Problem problem(const Eigen::VectorXd& x0) const;
+    Problem problem(const Eigen::VectorXd& x0, const std::shared_ptr<Cost>& cost) const;
     //! GNMS, one iteration per cycle, RK4 stages of dt, forward-Euler sensitivities, no line
     //! search (the real-time iteration takes the full step).
     optcon::NLOptConSettings solverSettings() const;
     optcon::mpc_settings mpcSettings() const;
     std::unique_ptr<Mpc> makeMpc(const Eigen::VectorXd& x0) const;
+    std::unique_ptr<Mpc> makeMpc(const Eigen::VectorXd& x0,
+                                 const std::shared_ptr<Cost>& cost) const;
     //! K stages of (x_eq, u_eq) with zero gains.
     Policy standingGuess() const;
 
 private:
+    //! The diagonal stage weights Q (36 x 36) and R (12 x 12).
+    void weights(Eigen::MatrixXd& Q, Eigen::MatrixXd& R) const;
+
     HyQNmpcSettings settings_;
     Equilibrium equilibrium_;
     int K_;

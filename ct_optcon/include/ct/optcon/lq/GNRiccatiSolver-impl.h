@@ -123,9 +123,10 @@ void GNRiccatiSolver<N, M>::solve() {
         llt_.solveInPlace(lv);
         lv = -lv;
 
-        // S = Q + A'SA + L'HL + L'G + G'L, symmetric: only its lower triangle is computed. With
-        // L = -Hreg^-1 G the last three terms are L'G + L'(H - Hreg)L, which is L'G alone when
-        // the regularisation left H unchanged.
+        // S = Q + A'SA + L'HL + L'G + G'L. With L = -Hreg^-1 G the last three terms are
+        // L'G + L'(H - Hreg)L, which is L'G alone when the regularisation left H unchanged. S is
+        // symmetric: the lower triangle is mirrored into the upper one (without AVX-512 only the
+        // lower triangle is computed).
         auto& S = S_[i];
         S = p.Q_[i];
         if (hessianShifted_) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <sstream>
+#include <typeinfo>
 
 namespace ct {
 namespace optcon {
@@ -63,9 +64,9 @@ void MPC<SOLVER>::setInitialGuess(const PolicyT& guess) {
 
 template <typename SOLVER>
 void MPC<SOLVER>::resetMpc() {
-    started_ = prepared_ = horizonReached_ = haveSolution_ = false;
+    started_ = prepared_ = horizonReached_ = haveSolution_ = solverHoldsPolicy_ = false;
     timings_.clear();
-    failures_ = 0;
+    failures_ = shiftedWarmStarts_ = 0;
 }
 
 template <typename SOLVER>
@@ -113,15 +114,29 @@ void MPC<SOLVER>::prepareIteration(double t) {
         prepared_ = false;
         return;
     }
-    if (K != K_) {
+    const bool sameStages = (K == K_);
+    if (!sameStages) {
         solver_->changeTimeHorizon(K * dt);
         K_ = K;
     }
     const bool warm = haveSolution_ && !mpcSettings_.coldStart_;
     try {
-        solver_->setInitialGuess(
-            warm ? handler_->designWarmStartingPolicy(tStart - tPolicy_, K, dt, lastPolicy_)
-                 : handler_->designWarmStartingPolicy(0.0, K, dt, initialGuess_));
+        solver_->setCostTimeOffset(tStart - t0_);
+        // The default handler's shift of the solver's own last solution by whole stages is the
+        // solver's iterate moved in place: no rollout of the overlap.
+        bool shifted = false;
+        const double stages = (tStart - tPolicy_) / dt;
+        if (warm && solverHoldsPolicy_ && sameStages && !mpcSettings_.postTruncation_ &&
+            typeid(*handler_) == typeid(PolicyHandlerT) &&
+            std::abs(stages - std::round(stages)) < 1e-6)
+            shifted = solver_->shiftIterate(static_cast<int>(std::lround(stages)));
+        solverHoldsPolicy_ = false;
+        if (shifted)
+            ++shiftedWarmStarts_;
+        else
+            solver_->setInitialGuess(
+                warm ? handler_->designWarmStartingPolicy(tStart - tPolicy_, K, dt, lastPolicy_)
+                     : handler_->designWarmStartingPolicy(0.0, K, dt, initialGuess_));
         solver_->prepareIteration();
     } catch (const ct::Error& e) {
         // finishIteration reports it; the solver is rebuilt from a guess next cycle.
@@ -197,7 +212,7 @@ bool MPC<SOLVER>::finishIteration(const StateVectorT& x, double t, PolicyT& newP
         } else {
             lastPolicy_ = solution;
             tPolicy_ = tStart;
-            haveSolution_ = true;
+            haveSolution_ = solverHoldsPolicy_ = true;
         }
     }
     if (!ok) {
@@ -223,7 +238,8 @@ template <typename SOLVER>
 std::string MPC<SOLVER>::mpcSummary() const {
     std::ostringstream os;
     os << "MPC (" << toString(mpcSettings_.mpc_mode_) << ", horizon " << currentHorizon_ << " s, "
-       << K_ << " stages): " << timings_.summary() << "; solver failures " << failures_;
+       << K_ << " stages): " << timings_.summary() << "; warm starts shifted in place "
+       << shiftedWarmStarts_ << "; solver failures " << failures_;
     if (!failureLog_.empty())
         os << " (last: " << failureLog_ << ")";
     return os.str();

@@ -26,6 +26,8 @@ namespace optcon {
  * (integrated forward over the delay if configured), finishes the iteration(s) and returns the new
  * policy, whose time axis starts at 0 at time t_policy. If the solver fails or its result is not
  * finite, the MPC returns false, keeps and hands back the last good policy, and carries on.
+ * The cost runs on the MPC's clock: stage k of the solve at t is scored at time t - t_first + k dt
+ * (t_first = the first cycle's t), so time-varying references are tracked, and previewed.
  * Usage: `MPC<NLOptConSolver<12, 4>> mpc(problem, solverSettings, mpcSettings);
  * mpc.setInitialGuess(guess); mpc.prepareIteration(t); mpc.finishIteration(x, t, policy, tp);`
  */
@@ -63,6 +65,12 @@ public:
     double currentTimeHorizon() const { return currentHorizon_; }
     const MpcTimings& timings() const { return timings_; }
     int numFailures() const { return failures_; }
+    /**
+     * Cycles whose warm start shifted the solver's iterate in place (NLOptConSolver::shiftIterate,
+     * no rollout): with the default policy handler, no post-truncation, an unchanged number of
+     * stages and a shift of whole stages. The others roll the shifted policy out.
+     */
+    int numShiftedWarmStarts() const { return shiftedWarmStarts_; }
     //! What went wrong in the last failed cycle (empty if none failed).
     const std::string& lastFailure() const { return failureLog_; }
     SOLVER& getSolver() { return *solver_; }
@@ -96,7 +104,9 @@ private:
     double lastFeedbackSeconds_ = 0.0, prepareSeconds_ = 0.0;
     int K_ = 0;
     bool started_ = false, prepared_ = false, horizonReached_ = false, haveSolution_ = false;
-    int failures_ = 0;
+    //! The solver's iterate is lastPolicy_ (so the warm start can shift it in place).
+    bool solverHoldsPolicy_ = false;
+    int failures_ = 0, shiftedWarmStarts_ = 0;
     std::string lastFailure_;  // an error of the preparation phase, reported by the next finish
     std::string failureLog_;
     MpcTimings timings_;

@@ -136,13 +136,13 @@ void NLOptConSolver<N, M>::propagate(Worker& w, int k, const StateVectorT& x,
 template <int N, int M>
 double NLOptConSolver<N, M>::stageCost(Worker& w, int k, const StateVectorT& x,
                                        const ControlVectorT& u) {
-    w.cost->setCurrentStateAndControl(x, u, k * settings_.dt);
+    w.cost->setCurrentStateAndControl(x, u, costTimeOffset_ + k * settings_.dt);
     return settings_.dt * w.cost->evaluateIntermediate();
 }
 
 template <int N, int M>
 double NLOptConSolver<N, M>::finalCost(Worker& w, const StateVectorT& x) {
-    w.cost->setCurrentStateAndControl(x, w.zeroControl, K_ * settings_.dt);
+    w.cost->setCurrentStateAndControl(x, w.zeroControl, costTimeOffset_ + K_ * settings_.dt);
     return w.cost->evaluateTerminal();
 }
 
@@ -151,7 +151,7 @@ void NLOptConSolver<N, M>::linearizeStage(Worker& w, int k) {
     auto& lq = *lq_;
     const double dt = settings_.dt;
     if (k == K_) {
-        w.cost->setCurrentStateAndControl(x_[k], w.zeroControl, K_ * dt);
+        w.cost->setCurrentStateAndControl(x_[k], w.zeroControl, costTimeOffset_ + K_ * dt);
         const auto& a = w.cost->terminal();
         lq.Q_[k] = a.lxx;
         lq.qv_[k] = a.lx;
@@ -163,7 +163,7 @@ void NLOptConSolver<N, M>::linearizeStage(Worker& w, int k) {
     else
         w.approximation->getAandB(x_[k], u_[k], k, lq.A_[k], lq.B_[k]);
     lq.b_[k] = d_[k];
-    w.cost->setCurrentStateAndControl(x_[k], u_[k], k * dt);
+    w.cost->setCurrentStateAndControl(x_[k], u_[k], costTimeOffset_ + k * dt);
     const auto& a = w.cost->intermediate();
     lq.Q_[k] = dt * a.lxx;
     lq.P_[k] = dt * a.lux;
@@ -306,6 +306,51 @@ void NLOptConSolver<N, M>::setInitialGuess(const PolicyT& initialGuess) {
     status_ = SolverStatus::NOT_STARTED;
     iteration_ = 0;
     records_.clear();
+}
+
+template <int N, int M>
+bool NLOptConSolver<N, M>::shiftIterate(int stages) {
+    if (!initialized_ || shotLength_ != 1 || stages <= 0 || stages >= K_)
+        return false;
+    const int keep = K_ - stages;
+    for (int k = 0; k < keep; ++k) {
+        xc_[k] = x_[k + stages];
+        uc_[k] = u_[k + stages];
+        dc_[k] = d_[k + stages];
+        stageCostC_[k] = stageCost_[k + stages];
+    }
+    // The tail holds the last state and control, each stage its own shot; the last one ends
+    // where its rollout does (no defect), as in setInitialGuess.
+    Worker& w = *workers_[0];
+    for (int k = keep; k < K_; ++k) {
+        xc_[k] = x_[K_];
+        uc_[k] = u_[K_ - 1];
+    }
+    try {
+        for (int k = keep; k < K_; ++k) {
+            StateVectorT& next = (k + 1 < K_) ? dc_[k] : xc_[K_];
+            propagate(w, k, xc_[k], uc_[k], next);
+            if (k + 1 < K_)
+                dc_[k] -= x_[K_];
+            else
+                dc_[k].setZero();
+            stageCostC_[k] = stageCost(w, k, xc_[k], uc_[k]);
+        }
+        stageCostC_[K_] = finalCost(w, xc_[K_]);
+    } catch (const ct::Error& e) {
+        throw ct::Error(std::string("NLOptConSolver::shiftIterate: the rollout of the new tail "
+                                    "failed: ") +
+                        e.what());
+    }
+    acceptCandidate();
+    if (!std::isfinite(cost_))
+        throw ct::Error(
+            "NLOptConSolver::shiftIterate: the cost of the shifted iterate is not finite");
+    prepared_ = false;
+    status_ = SolverStatus::NOT_STARTED;
+    iteration_ = 0;
+    records_.clear();
+    return true;
 }
 
 template <int N, int M>
@@ -558,6 +603,14 @@ void NLOptConSolver<N, M>::changeTimeHorizon(double tf) {
     checkSettingsFit(tf, settings_);  // throws before anything changes
     problem_.setTimeHorizon(tf);
     build();
+}
+
+template <int N, int M>
+void NLOptConSolver<N, M>::setCostTimeOffset(double t0) {
+    if (!std::isfinite(t0))
+        throw ct::Error("NLOptConSolver::setCostTimeOffset: the offset is not finite");
+    costTimeOffset_ = t0;
+    prepared_ = false;  // the cost expansion of a prepared iteration used the old clock
 }
 
 template <int N, int M>

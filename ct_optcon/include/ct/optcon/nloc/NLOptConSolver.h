@@ -79,6 +79,16 @@ public:
     //! States x_ref (K+1 entries), controls u_ff and gains (K entries each). Shot starts take
     //! x_ref; inside shots the states follow by rollout with u = u_ff + K (x - x_ref).
     void setInitialGuess(const PolicyT& initialGuess);
+    /**
+     * The warm start of a receding horizon without a rollout: the iterate moves `stages` stages
+     * forward (states, controls, defects and stage costs of the overlap are kept), its last state
+     * and control are held over the new tail, and only the tail is rolled out. This equals
+     * setInitialGuess on the shifted solution, except that x_0 is the shifted iterate's (not the
+     * problem's initial state; the next step moves it there). Call setCostTimeOffset(t0 +
+     * stages dt) first if the cost runs on a clock. Returns false (and changes nothing) when it
+     * does not apply: no iterate yet, shots longer than one stage, or 0 < stages < K not met.
+     */
+    bool shiftIterate(int stages);
 
     //! Iterates until converged or max_iterations; returns true when converged.
     bool solve();
@@ -109,6 +119,14 @@ public:
     std::string summary() const;
 
     void changeTimeHorizon(double tf);
+    /**
+     * The cost is evaluated at t0 + k dt from now on (the dynamics keep k dt). The MPC sets t0 to
+     * the time since its first cycle, so that time-varying references (TermQuadTracking, timed
+     * activations) run on the controller's clock. The cost of the current iterate is rescored by
+     * the next setInitialGuess or iteration, not here.
+     */
+    void setCostTimeOffset(double t0);
+    double getCostTimeOffset() const { return costTimeOffset_; }
     void changeInitialState(const StateVectorT& x0);
     void changeCostFunction(const typename ProblemT::CostPtr& cost);
     void changeNonlinearSystem(const typename ProblemT::SystemPtr& system);
@@ -146,6 +164,7 @@ private:
     StateArrayT d_, dc_;
     std::vector<double> stageCost_, stageCostC_;
     double cost_ = 0.0, defectNorm_ = 0.0;
+    double costTimeOffset_ = 0.0;
     bool initialized_ = false, prepared_ = false;
 
     std::shared_ptr<LQOCProblem<STATE_DIM, CONTROL_DIM>> lq_;
