@@ -2,7 +2,10 @@
 // flying to p = (1, 0.5, 0.3): K = 100 stages of 20 ms, RK4, generated linearisation, 1 and 2
 // threads. The plant moves between cycles (RK4 under the policy), as in a closed loop. Counters:
 // the MPC's own cycle-time median and 99th percentile (rate_hz_median, rate_hz_p99) and the split
-// of the solver iteration into rollout, linearisation, LQ solve and line search.
+// of the solver iteration into rollout, linearisation, LQ solve and line search. The second
+// argument: 1 = the backward pass pipelined behind the linearisation (the default), 0 = after it
+// (the baseline; the same numbers, see MultiThreadTest). With the pipeline the phases overlap: the
+// linearisation time runs to its last stage, the LQ time is the rest of the backward pass.
 //
 // HyQ: whole-body NMPC of the quadruped (36 states, 12 torques, soft contacts), K = 100 stages of
 // 5 ms (0.5 s), one GNMS iteration per cycle on AOT-generated dynamics and Jacobians, closed
@@ -25,6 +28,7 @@ void BM_QuadrotorMpcCycle(benchmark::State& state) {
     NLOptConSettings s = ct_test::tightSettings(NLOptConSettings::GNMS, 1, dt);
     s.max_iterations = 1;
     s.nThreads = threads;
+    s.pipelineBackwardPass = state.range(1) != 0;
     MPC<NLOptConSolver<12, 4>> mpc(ct_test::quadrotorProblem(K * dt, "ct_bench_mpc_quadrotor"), s);
     mpc.setInitialGuess(ct_test::hoverGuess(K, dt));
     ct_test::QuadrotorSystem<double> plant;
@@ -64,8 +68,10 @@ void BM_QuadrotorMpcCycle(benchmark::State& state) {
 
 BENCHMARK(BM_QuadrotorMpcCycle)
     ->Name("Quadrotor_MPC_K100/GNMS_RTI")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"threads", "pipelined"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
     ->Iterations(500)
     ->Unit(benchmark::kMicrosecond);
 
@@ -73,6 +79,7 @@ namespace {
 void BM_HyQMpcClosedLoop(benchmark::State& state) {
     ct::models::HyQNmpcSettings settings;
     settings.nThreads = static_cast<int>(state.range(0));
+    settings.pipelineBackwardPass = state.range(1) != 0;
     const ct::models::HyQNmpc nmpc(settings);
     ct::models::HyQScenario scenario;
     scenario.duration = 2.5;
@@ -97,8 +104,10 @@ void BM_HyQMpcClosedLoop(benchmark::State& state) {
 
 BENCHMARK(BM_HyQMpcClosedLoop)
     ->Name("HyQ_MPC_K100/GNMS_RTI_closed_loop")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"threads", "pipelined"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

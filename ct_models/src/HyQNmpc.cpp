@@ -193,6 +193,7 @@ optcon::NLOptConSettings HyQNmpc::solverSettings() const {
     s.epsilon = 0.0;
     s.fixedHessianCorrection = true;
     s.nThreads = settings_.nThreads;
+    s.pipelineBackwardPass = settings_.pipelineBackwardPass;
     s.lineSearchSettings.type = settings_.lineSearch ? optcon::LineSearchSettings::TYPE::SIMPLE
                                                      : optcon::LineSearchSettings::TYPE::NONE;
     s.printSummary = false;

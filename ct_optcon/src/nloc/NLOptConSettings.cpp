@@ -169,6 +169,10 @@ void NLOptConSettings::load(const std::string& filename, bool verbose, const std
         {"meritFunctionRho",
          [&](const std::string& v) { s.meritFunctionRho = r.number("meritFunctionRho", v); }},
         {"nThreads", [&](const std::string& v) { s.nThreads = r.integer("nThreads", v); }},
+        {"pipelineBackwardPass",
+         [&](const std::string& v) {
+             s.pipelineBackwardPass = r.boolean("pipelineBackwardPass", v);
+         }},
         {"printSummary",
          [&](const std::string& v) { s.printSummary = r.boolean("printSummary", v); }},
         {"debugPrint", [&](const std::string& v) { s.debugPrint = r.boolean("debugPrint", v); }},
@@ -226,6 +230,7 @@ std::string NLOptConSettings::toString() const {
        << "  maxDefectSum             " << maxDefectSum << "\n"
        << "  meritFunctionRho         " << meritFunctionRho << "\n"
        << "  nThreads                 " << nThreads << "\n"
+       << "  pipelineBackwardPass     " << (pipelineBackwardPass ? "true" : "false") << "\n"
        << "  line_search.type         " << optcon::toString(lineSearchSettings.type) << "\n"
        << "  line_search.alpha_0      " << lineSearchSettings.alpha_0 << "\n"
        << "  line_search.n_alpha      " << lineSearchSettings.n_alpha << "\n"

@@ -1,5 +1,7 @@
-// Solver iterations on two threads give exactly the single-thread numbers (the per-stage work is
-// independent); also run under ThreadSanitizer. ParallelFor rethrows a task's exception.
+// Solver iterations on two or three threads, with the backward pass pipelined behind the
+// linearisation or after it, give exactly the single-thread numbers (the per-stage work is
+// independent); failures are reported alike. Also run under ThreadSanitizer. ParallelFor
+// rethrows a task's exception.
 #include <gtest/gtest.h>
 
 #include "TestProblems.h"
@@ -14,12 +16,14 @@ struct Result {
     ct::core::ControlVectorArray<1> u;
 };
 
-Result solveWithThreads(int threads, NLOptConSettings::NLOCP_ALGORITHM algorithm) {
+Result solveWithThreads(int threads, NLOptConSettings::NLOCP_ALGORITHM algorithm,
+                        bool pipelined = true) {
     constexpr double dt = 0.05;
     constexpr int K = 40;
     const auto problem = ct_test::pendulumProblem(K * dt);
     auto settings = ct_test::tightSettings(algorithm, 4, dt);
     settings.nThreads = threads;
+    settings.pipelineBackwardPass = pipelined;
     settings.max_iterations = 30;
     NLOptConSolver<2, 1> solver(problem, settings);
     solver.setInitialGuess(ct_test::pendulumGuess(K, dt, true));
@@ -32,12 +36,64 @@ Result solveWithThreads(int threads, NLOptConSettings::NLOCP_ALGORITHM algorithm
 TEST(MultiThread, TwoThreadsGiveTheSingleThreadNumbers) {
     for (auto algorithm : {NLOptConSettings::GNMS, NLOptConSettings::ILQR}) {
         const auto one = solveWithThreads(1, algorithm);
-        const auto two = solveWithThreads(2, algorithm);
         EXPECT_EQ(one.status, SolverStatus::CONVERGED);
-        ASSERT_EQ(one.iterations, two.iterations);
-        EXPECT_EQ(one.cost, two.cost);
-        for (std::size_t k = 0; k < one.u.size(); ++k)
-            EXPECT_EQ(one.u[k](0), two.u[k](0));
+        for (const auto& [threads, pipelined] :
+             {std::pair<int, bool>{2, true}, {2, false}, {3, true}}) {
+            const auto many = solveWithThreads(threads, algorithm, pipelined);
+            ASSERT_EQ(one.iterations, many.iterations) << threads << pipelined;
+            EXPECT_EQ(one.cost, many.cost);
+            for (std::size_t k = 0; k < one.u.size(); ++k)
+                EXPECT_EQ(one.u[k](0), many.u[k](0));
+        }
+    }
+}
+
+namespace {
+// The pendulum's Jacobians, refused past 1 rad: a linearisation that fails part-way.
+class RefusingLinear : public ct_test::PendulumLinear<> {
+public:
+    RefusingLinear* clone() const override { return new RefusingLinear(*this); }
+    const StateMatrixT& getDerivativeState(const StateVectorT& x, const ControlVectorT& u,
+                                           const double t = 0.0) override {
+        if (x(0) > 1.0)
+            throw ct::Error("RefusingLinear: angle beyond 1 rad");
+        return ct_test::PendulumLinear<>::getDerivativeState(x, u, t);
+    }
+};
+}  // namespace
+
+TEST(MultiThread, PreparationFailuresAreReportedWithAnyThreading) {
+    constexpr double dt = 0.05;
+    constexpr int K = 40;
+    for (const auto& [threads, pipelined] :
+         {std::pair<int, bool>{1, true}, {2, false}, {2, true}}) {
+        auto settings = ct_test::tightSettings(NLOptConSettings::GNMS, 1, dt);
+        settings.nThreads = threads;
+        settings.pipelineBackwardPass = pipelined;
+        // The linearisation throws at the stages past 1 rad of the guess (0 to pi).
+        ContinuousOptConProblem<2, 1> refusing(
+            K * dt, Eigen::Vector2d::Zero(), std::make_shared<ct_test::Pendulum<>>(),
+            ct_test::pendulumCost<2, 1>(), std::make_shared<RefusingLinear>());
+        NLOptConSolver<2, 1> a(refusing, settings);
+        a.setInitialGuess(ct_test::pendulumGuess(K, dt, true));
+        EXPECT_THROW(a.prepareIteration(), ct::Error);
+        EXPECT_EQ(a.getStatus(), SolverStatus::NON_FINITE) << threads << pipelined;
+        EXPECT_NE(a.getLastError().find("angle beyond 1 rad"), std::string::npos)
+            << a.getLastError();
+        // No control weight and no final cost: the backward pass finds R + B'SB = 0 at the last
+        // stage.
+        auto cost = std::make_shared<CostFunctionAnalytical<2, 1>>();
+        cost->addIntermediateTerm(std::make_shared<TermQuadratic<2, 1>>(
+            Eigen::Matrix2d::Identity(), Eigen::Matrix<double, 1, 1>::Zero()));
+        ContinuousOptConProblem<2, 1> indefinite(K * dt, Eigen::Vector2d::Zero(),
+                                                 std::make_shared<ct_test::Pendulum<>>(), cost,
+                                                 std::make_shared<ct_test::PendulumLinear<>>());
+        NLOptConSolver<2, 1> b(indefinite, settings);
+        b.setInitialGuess(ct_test::pendulumGuess(K, dt, false));
+        EXPECT_THROW(b.prepareIteration(), ct::Error);
+        EXPECT_EQ(b.getStatus(), SolverStatus::DIVERGED) << threads << pipelined;
+        EXPECT_NE(b.getLastError().find("not positive definite"), std::string::npos)
+            << b.getLastError();
     }
 }
 

@@ -26,6 +26,8 @@ struct HyQNmpcSettings {
     optcon::NLOptConSettings::APPROXIMATION discretization =
         optcon::NLOptConSettings::APPROXIMATION::FORWARD_EULER;
     bool useSensitivityIntegrator = false;  //!< exact Jacobians of the RK4 step (4x the work)
+    //! With nThreads > 1, run the backward pass behind the linearisation (NLOptConSettings).
+    bool pipelineBackwardPass = true;
     //! Backtrack the real-time iteration's step on the merit function (one more rollout per try).
     bool lineSearch = false;
 

@@ -78,6 +78,13 @@ void GNRiccatiSolver<N, M>::regularize(int k) {
 
 template <int N, int M>
 void GNRiccatiSolver<N, M>::solve() {
+    beginBackwardPass();
+    for (int k = this->problem_->getNumberOfStages() - 1; k >= 0; --k)
+        backwardStage(k);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::beginBackwardPass() {
     if (!this->problem_)
         throw ct::Error("GNRiccatiSolver::solve: no problem set (call setProblem)");
     const auto& p = *this->problem_;
@@ -96,7 +103,14 @@ void GNRiccatiSolver<N, M>::solve() {
 
     S_[K] = p.Q_[K];
     sv_[K] = p.qv_[K];
-    for (int k = K - 1; k >= 0; --k) {
+    if (K == 0)
+        this->smallestEigenvalue_ = 0.0;
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::backwardStage(int k) {
+    const auto& p = *this->problem_;
+    {
         const std::size_t i = static_cast<std::size_t>(k);
         const auto& A = p.A_[i];
         const auto& B = p.B_[i];
@@ -158,8 +172,6 @@ void GNRiccatiSolver<N, M>::solve() {
         // g_ now holds g + H lv: the model change is lv'(g + H lv / 2).
         predictedChange_ += lv.dot(g_) - 0.5 * lv.dot(Hl_);
     }
-    if (K == 0)
-        this->smallestEigenvalue_ = 0.0;
 }
 
 template <int N, int M>

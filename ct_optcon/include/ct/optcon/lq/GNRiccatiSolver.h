@@ -43,6 +43,14 @@ public:
     const RiccatiRegularization& getRegularization() const { return settings_; }
 
     void solve() override;
+    /**
+     * The backward pass stage by stage, for callers that produce the stages' data while it runs
+     * (NLOptConSolver linearises ahead of it on other threads): beginBackwardPass() once the
+     * final stage's data is in, then backwardStage(k) for k = K-1 down to 0. Together they are
+     * solve().
+     */
+    void beginBackwardPass();
+    void backwardStage(int k);
     void computeStatesAndControls() override;
     void computeFeedbackMatrices() override {}  // solve() computes L_k
     void compute_lv() override {}               // solve() computes lv_k

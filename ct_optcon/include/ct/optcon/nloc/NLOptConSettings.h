@@ -57,6 +57,9 @@ struct NLOptConSettings {
     double maxDefectSum = 1e-5;          //!< ... and the defects sum to less
     double meritFunctionRho = 0.0;       //!< weight of the defects in the merit function
     int nThreads = 1;
+    //! With nThreads > 1: the Riccati backward pass runs behind the parallel linearisation
+    //! (stage by stage as they are ready) instead of after it. Same result, less time.
+    bool pipelineBackwardPass = true;
     LineSearchSettings lineSearchSettings;
     bool printSummary = true;
     bool debugPrint = false;

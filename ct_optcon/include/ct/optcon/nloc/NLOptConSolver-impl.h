@@ -1,11 +1,14 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 namespace ct {
 namespace optcon {
@@ -106,6 +109,7 @@ void NLOptConSolver<N, M>::build() {
     stageCostC_ = stageCost_;
 
     lq_ = std::make_shared<LQOCProblem<N, M>>(K_, n, m);
+    stageReady_ = std::vector<std::atomic<int>>(K + 1);
     RiccatiRegularization reg;
     reg.epsilon = settings_.epsilon;
     reg.fixedHessianCorrection = settings_.fixedHessianCorrection;
@@ -357,6 +361,12 @@ template <int N, int M>
 void NLOptConSolver<N, M>::prepareIteration() {
     if (!initialized_)
         throw ct::Error("NLOptConSolver: no initial guess (call setInitialGuess first)");
+    current_ = IterationRecord();
+    if (pool_->size() > 1 && settings_.pipelineBackwardPass) {
+        prepareIterationPipelined();
+        prepared_ = true;
+        return;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     auto stage = [&](int k, int t) { linearizeStage(*workers_[static_cast<std::size_t>(t)], k); };
     try {
@@ -368,7 +378,6 @@ void NLOptConSolver<N, M>::prepareIteration() {
         throw;
     }
     const auto t1 = std::chrono::steady_clock::now();
-    current_ = IterationRecord();
     current_.timeLinearization = nloc_detail::seconds(t0, t1);
     try {
         riccati_.solve();
@@ -380,6 +389,82 @@ void NLOptConSolver<N, M>::prepareIteration() {
     }
     current_.timeLQSolve = nloc_detail::seconds(t1, std::chrono::steady_clock::now());
     prepared_ = true;
+}
+
+template <int N, int M>
+void NLOptConSolver<N, M>::prepareIterationPipelined() {
+    // The backward pass needs stage k only when it gets there, so it runs behind the
+    // linearisation instead of after it: stages are claimed from the last one down; one thread
+    // runs the Riccati recursion and, while its next stage is not ready, linearises one itself.
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    std::atomic<int> nextStage{K_}, linearized{0};
+    std::atomic<bool> linearizationFailed{false};
+    std::atomic<long long> linearizationNs{0};
+    for (auto& r : stageReady_)
+        r.store(0, std::memory_order_relaxed);
+    std::string linearizationError;  // written once, by the thread that failed first
+    std::mutex errorMutex;
+    auto claim = [&](Worker& w) {
+        const int k = nextStage.fetch_sub(1, std::memory_order_relaxed);
+        if (k < 0)
+            return false;
+        try {
+            linearizeStage(w, k);
+        } catch (const ct::Error& e) {
+            std::lock_guard<std::mutex> lock(errorMutex);
+            if (!linearizationFailed.exchange(true))
+                linearizationError = e.what();
+        }
+        stageReady_[static_cast<std::size_t>(k)].store(1, std::memory_order_release);
+        if (linearized.fetch_add(1) + 1 == K_ + 1)
+            linearizationNs.store(
+                std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - t0).count());
+        return true;
+    };
+    auto role = [&](int i, int t) {
+        Worker& w = *workers_[static_cast<std::size_t>(t)];
+        if (i != 0) {
+            while (claim(w)) {
+            }
+            return;
+        }
+        auto waitFor = [&](int k) {
+            while (!stageReady_[static_cast<std::size_t>(k)].load(std::memory_order_acquire))
+                if (!claim(w))
+                    std::this_thread::yield();
+            return !linearizationFailed.load();
+        };
+        // A failed linearisation ends the pass (reported below); a failed backward stage
+        // throws out of the pool, which waits for the others to finish their claims.
+        if (!waitFor(K_))
+            return;
+        riccati_.beginBackwardPass();
+        for (int k = K_ - 1; k >= 0; --k) {
+            if (!waitFor(k))
+                return;
+            riccati_.backwardStage(k);
+        }
+    };
+    try {
+        pool_->run(pool_->size(), role);
+    } catch (const ct::Error& e) {
+        lastError_ = e.what();
+        status_ = SolverStatus::DIVERGED;
+        prepared_ = false;
+        throw;
+    }
+    if (linearizationFailed) {
+        lastError_ = "linearisation failed: " + linearizationError;
+        status_ = SolverStatus::NON_FINITE;
+        prepared_ = false;
+        throw ct::Error(lastError_);
+    }
+    // The phases overlap: the linearisation's time runs until its last stage is done, the LQ
+    // solve's from then on (the backward pass's remainder).
+    const double total = nloc_detail::seconds(t0, clock::now());
+    current_.timeLinearization = std::min(total, 1e-9 * double(linearizationNs.load()));
+    current_.timeLQSolve = total - current_.timeLinearization;
 }
 
 template <int N, int M>

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -139,6 +141,8 @@ private:
     void propagate(Worker& w, int k, const StateVectorT& x, const ControlVectorT& u,
                    StateVectorT& xNext);
     void linearizeStage(Worker& w, int k);
+    //! With more than one thread: the backward pass runs behind the parallel linearisation.
+    void prepareIterationPipelined();
     double stageCost(Worker& w, int k, const StateVectorT& x, const ControlVectorT& u);
     double finalCost(Worker& w, const StateVectorT& x);
     // Rolls out every shot of the candidate for step alpha (alpha = 0 with zero steps gives the
@@ -168,6 +172,7 @@ private:
     bool initialized_ = false, prepared_ = false;
 
     std::shared_ptr<LQOCProblem<STATE_DIM, CONTROL_DIM>> lq_;
+    std::vector<std::atomic<int>> stageReady_;  // stage k of lq_ linearised (pipelined prepare)
     GNRiccatiSolver<STATE_DIM, CONTROL_DIM> riccati_;
 
     PolicyT policy_;

@@ -72,8 +72,19 @@ public:
         const StateMatrixT& A, const StateControlMatrixT& B, const StateVectorT& b,
         const StateMatrixT& Q, const FeedbackMatrixT& P, const ControlMatrixT& R,
         const StateVectorT& q, const ControlVectorT& r, const StateMatrixT& Q_f,
-        const StateVectorT& q_f, const StateVectorT& x = StateVectorT(),
-        const ControlVectorT& u = ControlVectorT()) {
+        const StateVectorT& q_f) {
+        // The stored linearisation point is zero. (A default argument StateVectorT() would be
+        // an uninitialised vector for fixed sizes, indistinguishable from a given one.)
+        setFromTimeInvariantLinearQuadraticProblem(A, B, b, Q, P, R, q, r, Q_f, q_f,
+                                                   StateVectorT::Zero(stateDim_),
+                                                   ControlVectorT::Zero(controlDim_));
+    }
+    //! The same, with the point (x, u) the problem was linearised about stored in x_, u_.
+    void setFromTimeInvariantLinearQuadraticProblem(
+        const StateMatrixT& A, const StateControlMatrixT& B, const StateVectorT& b,
+        const StateMatrixT& Q, const FeedbackMatrixT& P, const ControlMatrixT& R,
+        const StateVectorT& q, const ControlVectorT& r, const StateMatrixT& Q_f,
+        const StateVectorT& q_f, const StateVectorT& x, const ControlVectorT& u) {
         const char* where = "LQOCProblem::setFromTimeInvariantLinearQuadraticProblem";
         const int n = stateDim_, m = controlDim_;
         core::checkShape(A, n, n, where, "A");
@@ -86,6 +97,8 @@ public:
         core::checkSize(r, m, where, "r");
         core::checkShape(Q_f, n, n, where, "Q_f");
         core::checkSize(q_f, n, where, "q_f");
+        core::checkSize(x, n, where, "x");
+        core::checkSize(u, m, where, "u");
         for (int k = 0; k < K_; ++k) {
             const std::size_t i = static_cast<std::size_t>(k);
             A_[i] = A;
@@ -97,10 +110,10 @@ public:
             qv_[i] = q;
             rv_[i] = r;
             q_[i] = 0.0;
-            u_[i] = u.size() == m ? u : ControlVectorT::Zero(m);
+            u_[i] = u;
         }
         for (auto& xk : x_)
-            xk = x.size() == n ? x : StateVectorT::Zero(n);
+            xk = x;
         Q_.back() = Q_f;
         qv_.back() = q_f;
         q_.back() = 0.0;
