@@ -10,8 +10,8 @@
 // HyQ: whole-body NMPC of the quadruped (36 states, 12 torques, soft contacts), K = 100 stages of
 // 5 ms (0.5 s), one GNMS iteration per cycle on AOT-generated dynamics and Jacobians, closed
 // against the templated model on a 10x finer step for 2.5 s (500 cycles; a 0.3 m/s sideways push
-// at 0.5 s). One benchmark iteration is the whole closed loop; the counters are the medians over
-// its cycles.
+// at 0.5 s). The MPC's stages are explicit Euler (the default; rk4:1 for RK4). One benchmark
+// iteration is the whole closed loop; the counters are the medians over its cycles.
 #include <benchmark/benchmark.h>
 #include <ct/models/HyQClosedLoop.h>
 #include <ct/optcon/mpc/MPC.h>
@@ -80,6 +80,7 @@ void BM_HyQMpcClosedLoop(benchmark::State& state) {
     ct::models::HyQNmpcSettings settings;
     settings.nThreads = static_cast<int>(state.range(0));
     settings.pipelineBackwardPass = state.range(1) != 0;
+    settings.integrator = state.range(2) != 0 ? ct::core::RK4 : ct::core::EULER;
     const ct::models::HyQNmpc nmpc(settings);
     ct::models::HyQScenario scenario;
     scenario.duration = 2.5;
@@ -104,10 +105,12 @@ void BM_HyQMpcClosedLoop(benchmark::State& state) {
 
 BENCHMARK(BM_HyQMpcClosedLoop)
     ->Name("HyQ_MPC_K100/GNMS_RTI_closed_loop")
-    ->ArgNames({"threads", "pipelined"})
-    ->Args({1, 0})
-    ->Args({2, 0})
-    ->Args({2, 1})
+    ->ArgNames({"threads", "pipelined", "rk4"})
+    ->Args({1, 0, 0})
+    ->Args({2, 0, 0})
+    ->Args({2, 1, 0})
+    ->Args({1, 0, 1})
+    ->Args({2, 1, 1})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

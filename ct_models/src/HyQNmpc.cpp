@@ -31,6 +31,9 @@ void HyQNmpcSettings::validate() const {
     requirePositive(wJointVelocities, "wJointVelocities");
     requirePositive(wTorques, "wTorques");
     requirePositive(finalWeightFactor, "finalWeightFactor");
+    if (integrator != core::EULER && integrator != core::RK4)
+        throw ct::Error("HyQNmpcSettings: the integrator must be EULER or RK4, got " +
+                        core::toString(integrator));
     if (nThreads < 1)
         throw ct::Error("HyQNmpcSettings: nThreads must be at least 1, got " +
                         std::to_string(nThreads));
@@ -181,7 +184,7 @@ HyQNmpc::Problem HyQNmpc::problem(const Eigen::VectorXd& x0,
 optcon::NLOptConSettings HyQNmpc::solverSettings() const {
     optcon::NLOptConSettings s;
     s.nlocp_algorithm = optcon::NLOptConSettings::GNMS;
-    s.integrator = core::RK4;
+    s.integrator = settings_.integrator;
     s.discretization = settings_.discretization;
     s.useSensitivityIntegrator = settings_.useSensitivityIntegrator;
     s.dt = settings_.dt;

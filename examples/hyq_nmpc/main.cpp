@@ -1,6 +1,7 @@
 // Whole-body NMPC of the HyQ quadruped (36 states, 12 torques) through its soft contacts: a 0.5 s
-// horizon of 100 stages, one GNMS iteration per 5 ms cycle on code-generated derivatives, closed
-// against the templated rigid-body model on a 10x finer RK4 step. Three tasks: squat 8 cm and
+// horizon of 100 explicit-Euler stages, one GNMS iteration per 5 ms cycle on code-generated
+// derivatives, closed against the templated rigid-body model on a 10x finer RK4 step. Three
+// tasks: squat 8 cm and
 // rise; squat 10 cm and jump (an 8 cm reference arc, about a quarter second in the air); stand
 // through a sideways push.
 //   example_hyq_nmpc <output dir> [push|squat|jump|all] [threads]

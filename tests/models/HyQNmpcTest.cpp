@@ -68,29 +68,33 @@ TEST(HyQNmpc, SquatKeepsTheFeetWhereTheyStand) {
 }
 
 TEST(HyQNmpc, StandsThroughASidewaysPush) {
-    HyQNmpc nmpc;
-    HyQScenario scenario;
-    scenario.duration = 1.2;
-    scenario.pushTime = 0.2;
-    scenario.pushVelocity = Eigen::Vector3d(0.0, 0.3, 0.0);  // 26 N s on 86 kg
-    scenario.squatEnd = scenario.squatStart;
-    HyQClosedLoop loop(nmpc, scenario);
-    const auto r = loop.run();
-    EXPECT_EQ(r.failures, 0);
-    EXPECT_EQ(r.cycles, 240);
-    EXPECT_GT(r.maxBaseError, 0.01);  // the push moved it
-    EXPECT_LT(r.maxBaseError, 0.05);
-    EXPECT_LT(r.finalBaseError, 0.01);
-    EXPECT_LT(r.maxTiltRad, 0.05);
-    // All four feet stay on the ground at the end, carrying the weight.
-    double total = 0.0;
-    for (const auto& f : loop.log().back().contactForces) {
-        EXPECT_GT(f(2), 100.0);
-        total += f(2);
+    for (auto integrator : {ct::core::EULER, ct::core::RK4}) {  // the MPC's stage model
+        HyQNmpcSettings settings;
+        settings.integrator = integrator;
+        HyQNmpc nmpc(settings);
+        HyQScenario scenario;
+        scenario.duration = 1.2;
+        scenario.pushTime = 0.2;
+        scenario.pushVelocity = Eigen::Vector3d(0.0, 0.3, 0.0);  // 26 N s on 86 kg
+        scenario.squatEnd = scenario.squatStart;
+        HyQClosedLoop loop(nmpc, scenario);
+        const auto r = loop.run();
+        EXPECT_EQ(r.failures, 0);
+        EXPECT_EQ(r.cycles, 240);
+        EXPECT_GT(r.maxBaseError, 0.01);  // the push moved it
+        EXPECT_LT(r.maxBaseError, 0.05);
+        EXPECT_LT(r.finalBaseError, 0.01);
+        EXPECT_LT(r.maxTiltRad, 0.05);
+        // All four feet stay on the ground at the end, carrying the weight.
+        double total = 0.0;
+        for (const auto& f : loop.log().back().contactForces) {
+            EXPECT_GT(f(2), 100.0);
+            total += f(2);
+        }
+        EXPECT_NEAR(total, HyQ::model().totalMass() * 9.81, 50.0);
+        EXPECT_EQ(loop.mpc().timings().numCycles(), 240);
+        EXPECT_EQ(loop.mpc().numShiftedWarmStarts(), 239);  // every cycle after the first
     }
-    EXPECT_NEAR(total, HyQ::model().totalMass() * 9.81, 50.0);
-    EXPECT_GT(r.rateHzMedian, 0.0);
-    EXPECT_EQ(loop.mpc().timings().numCycles(), 240);
 }
 
 TEST(HyQNmpc, SquatsAndRises) {
@@ -187,6 +191,9 @@ TEST(HyQNmpc, RejectsBadInput) {
     EXPECT_THROW(HyQNmpc{s}, ct::Error);
     s = HyQNmpcSettings();
     s.nThreads = 0;
+    EXPECT_THROW(s.validate(), ct::Error);
+    s = HyQNmpcSettings();
+    s.integrator = ct::core::ODE45;  // adaptive: not a fixed stage map
     EXPECT_THROW(s.validate(), ct::Error);
     EXPECT_THROW(HyQNmpc::standingEquilibrium(1.5), ct::Error);
     const auto stand = HyQNmpc::standingEquilibrium();

@@ -1,10 +1,13 @@
-// Solver iterations allocate nothing: this binary replaces the global operator new to count
-// allocations while iterations run (fixed sizes, so Eigen itself keeps everything on the stack).
+// Solver iterations and MPC cycles allocate nothing: this binary replaces the global operator new
+// to count allocations while iterations run (fixed sizes, so Eigen itself keeps everything on the
+// stack).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
+
+#include <ct/optcon/mpc/MPC.h>
 
 #include "TestProblems.h"
 
@@ -83,4 +86,44 @@ TEST(NoAllocation, ILQRIterationWithIntegratorAndForwardEuler) {
     s.K_sim = 2;
     s.discretization = NLOptConSettings::APPROXIMATION::FORWARD_EULER;
     EXPECT_EQ(allocationsDuringIterations(s), 0);
+}
+
+namespace {
+// MPC cycles (warm start shifted in place, one GNMS iteration, the policy handed out) after the
+// first few, with `threads` solver threads.
+long allocationsDuringMpcCycles(int threads) {
+    constexpr double dt = 0.05;
+    constexpr int K = 40;
+    auto s = ct_test::tightSettings(NLOptConSettings::GNMS, 1, dt);
+    s.max_iterations = 1;
+    s.nThreads = threads;
+    mpc_settings m;
+    m.useExternalTiming_ = true;
+    MPC<NLOptConSolver<2, 1>> mpc(ct_test::pendulumProblem(K * dt), s, m);
+    mpc.setInitialGuess(ct_test::pendulumGuess(K, dt, false));
+    ct::core::StateFeedbackController<2, 1> policy;
+    double tPolicy = 0.0;
+    Eigen::Vector2d x = Eigen::Vector2d::Zero();
+    auto cycle = [&](int c) {
+        mpc.prepareIteration(c * dt);
+        EXPECT_TRUE(mpc.finishIteration(x, c * dt, policy, tPolicy));
+        Eigen::Matrix<double, 1, 1> u;
+        policy.computeControl(x, c * dt - tPolicy, u);
+        x += dt * Eigen::Vector2d(x(1), u(0) - 9.81 * std::sin(x(0)));  // roughly the pendulum
+    };
+    for (int c = 0; c < 3; ++c)
+        cycle(c);  // warm-up: the policies get their storage
+    g_allocations = 0;
+    g_counting = true;
+    for (int c = 3; c < 23; ++c)
+        cycle(c);
+    g_counting = false;
+    EXPECT_EQ(mpc.numShiftedWarmStarts(), 22);
+    return g_allocations.load();
+}
+}  // namespace
+
+TEST(NoAllocation, MpcCycleOnOneAndTwoThreads) {
+    EXPECT_EQ(allocationsDuringMpcCycles(1), 0);
+    EXPECT_EQ(allocationsDuringMpcCycles(2), 0);  // the pipelined preparation
 }

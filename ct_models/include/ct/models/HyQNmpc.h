@@ -22,6 +22,14 @@ struct HyQNmpcSettings {
     double wJointVelocities = 0.5;    //!< rad/s
     double wTorques = 2e-3;           //!< Nm, about the torques that hold the stance
     double finalWeightFactor = 10.0;  //!< the final cost is this times the stage weights
+    /**
+     * The MPC's model of a stage: explicit Euler, for which the forward-Euler A_k = I + dt A_c,
+     * B_k = dt B_c below are the exact Jacobians (one evaluation of f per stage), or RK4 (four,
+     * more accurate; the sensitivities stay forward-Euler unless useSensitivityIntegrator). Euler
+     * is stable here: the stiffest contact mode (15 kN/m, 100 N s/m on a foot) has |1 + dt lambda|
+     * of about 0.96 at 5 ms. The closed loop's plant is RK4 on a 10x finer step either way.
+     */
+    core::IntegrationType integrator = core::EULER;
     //! How A_k, B_k of a stage come from the continuous Jacobians (see NLOptConSettings).
     optcon::NLOptConSettings::APPROXIMATION discretization =
         optcon::NLOptConSettings::APPROXIMATION::FORWARD_EULER;
@@ -85,8 +93,8 @@ public:
     //! The problem from x0 with the standing cost, or with `cost`.
     Problem problem(const Eigen::VectorXd& x0) const;
     Problem problem(const Eigen::VectorXd& x0, const std::shared_ptr<Cost>& cost) const;
-    //! GNMS, one iteration per cycle, RK4 stages of dt, forward-Euler sensitivities, no line
-    //! search (the real-time iteration takes the full step).
+    //! GNMS, one iteration per cycle, stages of dt (settings().integrator), forward-Euler
+    //! sensitivities, no line search (the real-time iteration takes the full step).
     optcon::NLOptConSettings solverSettings() const;
     optcon::mpc_settings mpcSettings() const;
     std::unique_ptr<Mpc> makeMpc(const Eigen::VectorXd& x0) const;

@@ -45,10 +45,10 @@ void StateFeedbackController<N, M, S>::update(const StateArrayT& x_ref, const Co
         checkShape(K[k], m, n, where, "K entry");
         checkFinite(K[k], where, "K");
     }
-    const InterpolationType type = xRef_.getInterpolationType();
-    xRef_ = StateTrajectory<N, S>(x_ref, dt, t0, type);
-    uff_ = ControlTrajectory<M, S>(uff, dt, t0, type);
-    K_ = FeedbackTrajectory<N, M, S>(K, dt, t0, type);
+    // In place: an MPC refreshes its policy every cycle with the same sizes.
+    xRef_.setUniformData(x_ref, dt, t0);
+    uff_.setUniformData(uff, dt, t0);
+    K_.setUniformData(K, dt, t0);
     xRef_.setExtrapolation(true);
     uff_.setExtrapolation(true);
     K_.setExtrapolation(true);

@@ -29,6 +29,16 @@ void DiscreteTrajectoryBase<T, SCALAR>::setData(const Times& times, const DataAr
 }
 
 template <typename T, typename SCALAR>
+void DiscreteTrajectoryBase<T, SCALAR>::setUniformData(const DataArray& data, const SCALAR& dt,
+                                                       const SCALAR& t0) {
+    checkPositiveFinite(dt, "DiscreteTrajectoryBase::setUniformData", "dt");
+    time_.resize(data.size());
+    for (std::size_t k = 0; k < data.size(); ++k)
+        time_[k] = t0 + SCALAR(double(k)) * dt;
+    data_ = data;
+}
+
+template <typename T, typename SCALAR>
 void DiscreteTrajectoryBase<T, SCALAR>::verify(const char* where) const {
     if (time_.size() != data_.size()) {
         std::ostringstream os;

@@ -51,6 +51,9 @@ public:
     const Times& getTimeArray() const { return time_; }
     //! Replaces data and times together (checked like the constructor).
     void setData(const Times& times, const DataArray& data);
+    //! The samples `data` at t0 + k dt, in this trajectory's storage: no allocation when the
+    //! number and sizes of the samples are unchanged (a policy refreshed every MPC cycle).
+    void setUniformData(const DataArray& data, const SCALAR& dt, const SCALAR& t0 = SCALAR(0));
 
     SCALAR startTime() const { return time_.startTime(); }
     SCALAR finalTime() const { return time_.finalTime(); }

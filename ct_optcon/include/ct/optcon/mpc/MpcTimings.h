@@ -11,11 +11,17 @@ namespace optcon {
  * percentiles and missed deadlines.
  *
  * A cycle misses its deadline when prepare + feedback exceeds the deadline (when one is set).
+ * Every cycle is kept; room for kReservedCycles is reserved up front, so recording allocates
+ * nothing before that (and then once per doubling).
  * Usage: `timings.record(prep, feedback); timings.percentile(0.99);`
  */
 class MpcTimings {
 public:
-    explicit MpcTimings(double deadlineSeconds = 0.0) : deadline_(deadlineSeconds) {}
+    static constexpr std::size_t kReservedCycles = 4096;
+    explicit MpcTimings(double deadlineSeconds = 0.0) : deadline_(deadlineSeconds) {
+        for (auto* v : {&prepare_, &feedback_, &total_})
+            v->reserve(kReservedCycles);
+    }
     void record(double prepareSeconds, double feedbackSeconds);
     void clear();
 

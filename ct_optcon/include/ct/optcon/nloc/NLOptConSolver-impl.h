@@ -644,8 +644,8 @@ bool NLOptConSolver<N, M>::solve() {
 template <int N, int M>
 const typename NLOptConSolver<N, M>::PolicyT& NLOptConSolver<N, M>::getSolution() {
     const auto& L = riccati_.getFeedback();
-    FeedbackArrayT K(L.begin(), L.end());
-    policy_.update(x_, u_, K, settings_.dt, 0.0);
+    gains_.assign(L.begin(), L.end());  // reuses its storage
+    policy_.update(x_, u_, gains_, settings_.dt, 0.0);
     return policy_;
 }
 

@@ -176,6 +176,7 @@ private:
     GNRiccatiSolver<STATE_DIM, CONTROL_DIM> riccati_;
 
     PolicyT policy_;
+    FeedbackArrayT gains_;  // the Riccati gains as the policy's array
     SolverStatus status_ = SolverStatus::NOT_STARTED;
     std::string lastError_;
     std::vector<IterationRecord> records_;
