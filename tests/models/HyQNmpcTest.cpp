@@ -142,8 +142,22 @@ TEST(HyQNmpc, JumpReferenceIsABallisticArcFromTheSquat) {
     EXPECT_EQ(apex.u.norm(), 0.0);
     EXPECT_NEAR(loop.referenceAt(1.0 + 2 * pushoff + flight - 1e-9).x(5), stand - 0.1, 1e-6);
     EXPECT_NEAR(loop.referenceAt(3.0).x(5), stand, 1e-12);
-    // The velocities are the derivatives of the positions (central differences), and the height
-    // is continuous through the phases.
+    // The height and vertical speed are continuous where the phases meet (take-off, touchdown;
+    // the joint speeds jump there: the legs stop extending in the air); after the landing the
+    // reference steps up to the stance, like the squat's end.
+    for (const double tb : {1.0 + pushoff, 1.0 + pushoff + flight}) {
+        const auto before = loop.referenceAt(tb - 1e-9), after = loop.referenceAt(tb + 1e-9);
+        EXPECT_NEAR(before.x(5), after.x(5), 1e-7) << tb;
+        EXPECT_NEAR(before.x(23), after.x(23), 1e-7) << tb;
+    }
+    // The push-off starts from the squat's joints at rest, 10 cm below the stance (the squat
+    // equilibrium's own height differs by its springs' compression, under 2 mm).
+    const auto squat = loop.referenceAt(1.0 - 1e-9), start = loop.referenceAt(1.0 + 1e-9);
+    EXPECT_LT((squat.x.segment<12>(6) - start.x.segment<12>(6)).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_NEAR(squat.x(5), start.x(5), 2e-3);
+    EXPECT_NEAR(start.x(23), 0.0, 1e-7);
+    // Inside the phases the velocities are the derivatives of the positions (central
+    // differences).
     const double h = 1e-6;
     for (double t = 1.0 + 1e-3; t < 1.0 + 2 * pushoff + flight; t += 0.01) {
         const auto a = loop.referenceAt(t - h), b = loop.referenceAt(t + h),

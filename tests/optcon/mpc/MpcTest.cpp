@@ -345,6 +345,9 @@ TEST(MPC, KeepsTheLastGoodPolicyWhenTheSolverFails) {
             ASSERT_TRUE(std::isfinite(u(0)));
     }
     EXPECT_EQ(mpc.numFailures(), 3);
+    // In place: cycles 1-3 and 8-9. Cycle 4's shift fails in the tail's rollout; after a failure
+    // the solver no longer holds the last good policy, so cycles 5-7 roll it out again.
+    EXPECT_EQ(mpc.numShiftedWarmStarts(), 5);
     EXPECT_FALSE(mpc.lastFailure().empty());
     EXPECT_NE(mpc.mpcSummary().find("solver failures 3"), std::string::npos) << mpc.mpcSummary();
 }

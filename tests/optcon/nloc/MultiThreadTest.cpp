@@ -4,6 +4,8 @@
 // rethrows a task's exception.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "TestProblems.h"
 
 using namespace ct::optcon;
@@ -60,6 +62,17 @@ public:
         return ct_test::PendulumLinear<>::getDerivativeState(x, u, t);
     }
 };
+// The same, failing with an exception that is not a ct::Error (as user code may).
+class ForeignRefusingLinear : public ct_test::PendulumLinear<> {
+public:
+    ForeignRefusingLinear* clone() const override { return new ForeignRefusingLinear(*this); }
+    const StateMatrixT& getDerivativeState(const StateVectorT& x, const ControlVectorT& u,
+                                           const double t = 0.0) override {
+        if (x(0) > 1.0)
+            throw std::runtime_error("foreign failure");
+        return ct_test::PendulumLinear<>::getDerivativeState(x, u, t);
+    }
+};
 }  // namespace
 
 TEST(MultiThread, PreparationFailuresAreReportedWithAnyThreading) {
@@ -94,6 +107,14 @@ TEST(MultiThread, PreparationFailuresAreReportedWithAnyThreading) {
         EXPECT_EQ(b.getStatus(), SolverStatus::DIVERGED) << threads << pipelined;
         EXPECT_NE(b.getLastError().find("not positive definite"), std::string::npos)
             << b.getLastError();
+        // Any other exception comes out as it is (and the pipelined pass does not wait forever
+        // for the stage that failed).
+        ContinuousOptConProblem<2, 1> foreign(
+            K * dt, Eigen::Vector2d::Zero(), std::make_shared<ct_test::Pendulum<>>(),
+            ct_test::pendulumCost<2, 1>(), std::make_shared<ForeignRefusingLinear>());
+        NLOptConSolver<2, 1> c(foreign, settings);
+        c.setInitialGuess(ct_test::pendulumGuess(K, dt, true));
+        EXPECT_THROW(c.prepareIteration(), std::runtime_error);
     }
 }
 

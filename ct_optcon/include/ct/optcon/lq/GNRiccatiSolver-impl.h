@@ -109,6 +109,9 @@ void GNRiccatiSolver<N, M>::beginBackwardPass() {
 
 template <int N, int M>
 void GNRiccatiSolver<N, M>::backwardStage(int k) {
+    if (!this->problem_ || k < 0 || k >= this->problem_->getNumberOfStages())
+        throw ct::Error("GNRiccatiSolver::backwardStage: stage " + std::to_string(k) +
+                        " is not a stage of the problem (call setProblem and beginBackwardPass)");
     const auto& p = *this->problem_;
     {
         const std::size_t i = static_cast<std::size_t>(k);

@@ -126,11 +126,14 @@ void MPC<SOLVER>::prepareIteration(double t) {
         // solver's iterate moved in place: no rollout of the overlap.
         bool shifted = false;
         const double stages = (tStart - tPolicy_) / dt;
-        if (warm && solverHoldsPolicy_ && sameStages && !mpcSettings_.postTruncation_ &&
-            typeid(*handler_) == typeid(PolicyHandlerT) &&
-            std::abs(stages - std::round(stages)) < 1e-6)
+        const PolicyHandlerT& handler = *handler_;
+        const bool inPlace = warm && solverHoldsPolicy_ && sameStages &&
+                             !mpcSettings_.postTruncation_ &&
+                             typeid(handler) == typeid(PolicyHandlerT) &&
+                             std::abs(stages - std::round(stages)) < 1e-6;
+        solverHoldsPolicy_ = false;  // before the shift: a throw must not leave it set
+        if (inPlace)
             shifted = solver_->shiftIterate(static_cast<int>(std::lround(stages)));
-        solverHoldsPolicy_ = false;
         if (shifted)
             ++shiftedWarmStarts_;
         else

@@ -26,8 +26,10 @@ namespace optcon {
  * (integrated forward over the delay if configured), finishes the iteration(s) and returns the new
  * policy, whose time axis starts at 0 at time t_policy. If the solver fails or its result is not
  * finite, the MPC returns false, keeps and hands back the last good policy, and carries on.
- * The cost runs on the MPC's clock: stage k of the solve at t is scored at time t - t_first + k dt
- * (t_first = the first cycle's t), so time-varying references are tracked, and previewed.
+ * The cost runs on the MPC's clock: stage k of the solve at t is scored at time t_s - t_first +
+ * k dt (t_first = the first cycle's t; t_s = t, plus the expected delay with
+ * stateForwardIntegration_), so time-varying references are tracked, and previewed. The
+ * prepareIteration and finishIteration of one cycle take the same t.
  * Usage: `MPC<NLOptConSolver<12, 4>> mpc(problem, solverSettings, mpcSettings);
  * mpc.setInitialGuess(guess); mpc.prepareIteration(t); mpc.finishIteration(x, t, policy, tp);`
  */

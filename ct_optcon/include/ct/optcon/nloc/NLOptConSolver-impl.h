@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -346,10 +347,11 @@ bool NLOptConSolver<N, M>::shiftIterate(int stages) {
                                     "failed: ") +
                         e.what());
     }
-    acceptCandidate();
-    if (!std::isfinite(cost_))
+    double defects = 0.0;
+    if (!std::isfinite(candidateCostAndDefects(defects)))  // checked before anything moves
         throw ct::Error(
             "NLOptConSolver::shiftIterate: the cost of the shifted iterate is not finite");
+    acceptCandidate();
     prepared_ = false;
     status_ = SolverStatus::NOT_STARTED;
     iteration_ = 0;
@@ -403,9 +405,16 @@ void NLOptConSolver<N, M>::prepareIterationPipelined() {
     std::atomic<long long> linearizationNs{0};
     for (auto& r : stageReady_)
         r.store(0, std::memory_order_relaxed);
-    std::string linearizationError;  // written once, by the thread that failed first
+    // The first failure, written once by the thread that failed first. Any exception is caught
+    // so that the stage is still marked ready: the backward pass must never wait for a stage
+    // that nobody will deliver.
+    std::string linearizationError;
+    std::exception_ptr foreignException;  // not a ct::Error: rethrown as it is
     std::mutex errorMutex;
     auto claim = [&](Worker& w) {
+        // Checked before taking a number, so that a long wait cannot wind the counter around.
+        if (nextStage.load(std::memory_order_relaxed) < 0)
+            return false;
         const int k = nextStage.fetch_sub(1, std::memory_order_relaxed);
         if (k < 0)
             return false;
@@ -415,6 +424,10 @@ void NLOptConSolver<N, M>::prepareIterationPipelined() {
             std::lock_guard<std::mutex> lock(errorMutex);
             if (!linearizationFailed.exchange(true))
                 linearizationError = e.what();
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(errorMutex);
+            if (!linearizationFailed.exchange(true))
+                foreignException = std::current_exception();
         }
         stageReady_[static_cast<std::size_t>(k)].store(1, std::memory_order_release);
         if (linearized.fetch_add(1) + 1 == K_ + 1)
@@ -453,6 +466,12 @@ void NLOptConSolver<N, M>::prepareIterationPipelined() {
         status_ = SolverStatus::DIVERGED;
         prepared_ = false;
         throw;
+    }
+    if (foreignException) {
+        lastError_ = "linearisation failed (not a ct::Error)";
+        status_ = SolverStatus::NON_FINITE;
+        prepared_ = false;
+        std::rethrow_exception(foreignException);
     }
     if (linearizationFailed) {
         lastError_ = "linearisation failed: " + linearizationError;

@@ -85,10 +85,13 @@ public:
      * The warm start of a receding horizon without a rollout: the iterate moves `stages` stages
      * forward (states, controls, defects and stage costs of the overlap are kept), its last state
      * and control are held over the new tail, and only the tail is rolled out. This equals
-     * setInitialGuess on the shifted solution, except that x_0 is the shifted iterate's (not the
-     * problem's initial state; the next step moves it there). Call setCostTimeOffset(t0 +
-     * stages dt) first if the cost runs on a clock. Returns false (and changes nothing) when it
-     * does not apply: no iterate yet, shots longer than one stage, or 0 < stages < K not met.
+     * setInitialGuess on the shifted solution, except that x_0 (and with it u_0, which gets no
+     * feedback correction) is the shifted iterate's, not the problem's initial state (the next
+     * step moves it there), and that the kept defects were computed at the dynamics' old stage
+     * times (the same for time-invariant systems). Call setCostTimeOffset(t0 + stages dt) first if
+     * the cost runs on a clock. Returns false (and changes nothing) when it does not apply: no
+     * iterate yet, shots longer than one stage, or 0 < stages < K not met; throws (and changes
+     * nothing) when the new tail's rollout or cost is not finite.
      */
     bool shiftIterate(int stages);
 
@@ -124,8 +127,9 @@ public:
     /**
      * The cost is evaluated at t0 + k dt from now on (the dynamics keep k dt). The MPC sets t0 to
      * the time since its first cycle, so that time-varying references (TermQuadTracking, timed
-     * activations) run on the controller's clock. The cost of the current iterate is rescored by
-     * the next setInitialGuess or iteration, not here.
+     * activations) run on the controller's clock. The stored cost of the current iterate is not
+     * rescored (shiftIterate relies on that): call setInitialGuess or shiftIterate next, as the
+     * MPC does, before iterating.
      */
     void setCostTimeOffset(double t0);
     double getCostTimeOffset() const { return costTimeOffset_; }

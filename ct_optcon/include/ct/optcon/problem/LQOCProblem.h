@@ -66,7 +66,8 @@ public:
 
     /**
      * @brief Fills every stage with the same data: dynamics (A, B, b), stage cost (Q, P, R, q, r)
-     * and final cost (Q_f, q_f); x_ and u_ are set to the given point.
+     * and final cost (Q_f, q_f); x_ and u_ (the point linearised about) are set to zero, or to
+     * the given (x, u) by the 12-argument form.
      */
     void setFromTimeInvariantLinearQuadraticProblem(
         const StateMatrixT& A, const StateControlMatrixT& B, const StateVectorT& b,
