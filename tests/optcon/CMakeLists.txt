@@ -11,6 +11,8 @@ set(OPTCON_TESTS
   nloc/GoldenLogTest
   nloc/FailureTest
   nloc/ChangeProblemTest
+  nloc/UnstableSystemTest
+  nloc/LQSolverInterfaceTest
   mpc/MpcTest
   mpc/MpcQuadrotorTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.

@@ -117,12 +117,163 @@ TEST(CostFunctionLoader, LoadsJson) {
     EXPECT_NEAR(cost.evaluateIntermediate(), 2.0 * 0.5 * 4.0, 1e-12);
 }
 
+namespace {
+// Every other kind and every activation, with values checked against the formulas of the term
+// and activation documentation, written out below.
+const char* kAllKinds = R"(
+term0
+{
+    kind quadratic-multiplicative
+    type 0
+    weights
+    {
+        Q
+        {
+            (0,0) 1.0
+            (1,1) 0.5
+        }
+        R
+        {
+            (0,0) 0.1
+        }
+        x_des
+        {
+            (0,0) 0.5
+        }
+    }
+    time_activation
+    {
+        kind periodic
+        active_percentage 0.5
+        period 0.4
+        activation_offset 0.0
+        period_offset 0.0
+    }
+}
+term1
+{
+    kind smooth-abs
+    type 0
+    weights
+    {
+        a
+        {
+            (0,0) 2.0
+        }
+        b
+        {
+            (0,0) 1.0
+        }
+        alpha 0.1
+    }
+    time_activation
+    {
+        kind rbf
+        mu 1.0
+        sigma 0.5
+    }
+}
+term2
+{
+    kind linear
+    type 0
+    weights
+    {
+        a
+        {
+            (1,0) 1.0
+        }
+        b
+        {
+        }
+    }
+    time_activation
+    {
+        kind barrier
+        t_on 0.0
+        t_off 1.0
+        alpha 20.0
+    }
+}
+term3
+{
+    kind linear
+    type 0
+    weights
+    {
+        a
+        {
+        }
+        b
+        {
+        }
+        c 1.0
+    }
+    time_activation
+    {
+        kind linear
+        t_on 0.0
+        t_off 2.0
+        slope 0.5
+        offset 0.25
+    }
+}
+)";
+}  // namespace
+
+TEST(CostFunctionLoader, LoadsEveryKindAndEveryActivation) {
+    CostFunctionAnalytical<2, 1> cost(writeFile("all.info", kAllKinds));
+    ASSERT_EQ(cost.intermediateTerms().size(), 4u);
+    const Eigen::Vector2d x(1.0, 2.0);
+    const Eigen::Matrix<double, 1, 1> u = Eigen::Matrix<double, 1, 1>::Constant(3.0);
+    const double quadMult = (0.5 * 0.5 * 1.0 + 2.0 * 2.0 * 0.5) * (0.1 * 9.0);
+    const double smoothAbs = 2.0 * (std::sqrt(1.0 + 0.01) - 0.1) + (std::sqrt(9.0 + 0.01) - 0.1);
+    auto logistic = [](double s) { return 1.0 / (1.0 + std::exp(-s)); };
+    for (const double t : {0.1, 0.3, 0.9, 1.7}) {
+        // periodic: on while fmod(t, 0.4) <= 0.2; rbf: exp(-(t - 1)^2 / (2 0.5^2));
+        // barrier: logistic(20 t) logistic(20 (1 - t)); linear: 0.25 + 0.5 t on [0, 2].
+        const double periodic = std::fmod(t, 0.4) <= 0.2 ? 1.0 : 0.0;
+        const double rbf = std::exp(-(t - 1.0) * (t - 1.0) / (2 * 0.25));
+        const double barrier = logistic(20 * t) * logistic(20 * (1 - t));
+        const double ramp = 0.25 + 0.5 * t;
+        cost.setCurrentStateAndControl(x, u, t);
+        EXPECT_NEAR(cost.evaluateIntermediate(),
+                    periodic * quadMult + rbf * smoothAbs + barrier * x(1) + ramp * 1.0, 1e-12)
+            << "t = " << t;
+    }
+}
+
+TEST(CostFunctionLoader, LoadsJsonWithSeveralKindsAndAnActivation) {
+    const std::string json = R"json({
+        "term0": {"kind": "quadratic", "type": "1",
+                  "weights": {"Q": {"scaling": "2", "(0,0)": "1"}, "R": {}}},
+        "term1": {"name": "lean", "kind": "smooth-abs", "type": "0",
+                  "weights": {"a": {"(1,0)": "1"}, "b": {}, "alpha": "0.5"},
+                  "time_activation": {"kind": "single", "t_on": "0", "t_off": "1"}},
+        "term2": {"kind": "linear", "type": "0", "weights": {"a": {}, "b": {"(0,0)": "-2"}}}
+    })json";
+    CostFunctionAnalytical<2, 1> cost(writeFile("cost.json", json));
+    ASSERT_EQ(cost.intermediateTerms().size(), 2u);
+    ASSERT_EQ(cost.finalTerms().size(), 1u);
+    EXPECT_EQ(cost.intermediateTerms()[0]->name(), "lean");
+    const Eigen::Vector2d x(1.0, 2.0);
+    const Eigen::Matrix<double, 1, 1> u = Eigen::Matrix<double, 1, 1>::Constant(3.0);
+    cost.setCurrentStateAndControl(x, u, 0.5);
+    EXPECT_NEAR(cost.evaluateIntermediate(), (std::sqrt(4.0 + 0.25) - 0.5) - 6.0, 1e-12);
+    cost.setCurrentStateAndControl(x, u, 1.5);  // the smooth-abs term is off
+    EXPECT_NEAR(cost.evaluateIntermediate(), -6.0, 1e-12);
+    EXPECT_NEAR(cost.evaluateTerminal(), 2.0, 1e-12);
+}
+
 TEST(CostFunctionLoader, ErrorsNameTheFileTheBlockAndTheKey) {
     const std::string quad = "term0\n{\n kind quadratic\n type 0\n weights\n {\n";
     std::string e = errorOf(quad + "  Q\n  {\n   (0,0) -1.0\n  }\n  R\n  {\n  }\n }\n}\n");
     EXPECT_NE(e.find("cost.info"), std::string::npos) << e;
     EXPECT_NE(e.find("term0"), std::string::npos) << e;
     EXPECT_NE(e.find("semi-definite"), std::string::npos) << e;  // Q not PSD
+    EXPECT_NE(e.find("'weights.Q'"), std::string::npos) << e;
+    e = errorOf(quad + "  Q\n  {\n  }\n  R\n  {\n   (0,0) -0.1\n  }\n }\n}\n");
+    EXPECT_NE(e.find("'weights.R'"), std::string::npos) << e;
     e = errorOf(quad + "  Q\n  {\n   (2,0) 1.0\n  }\n  R\n  {\n  }\n }\n}\n");
     EXPECT_NE(e.find("weights.Q"), std::string::npos) << e;
     EXPECT_NE(e.find("outside the 2 x 2"), std::string::npos) << e;

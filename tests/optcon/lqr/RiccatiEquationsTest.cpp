@@ -43,11 +43,15 @@ TEST(CARE, DoubleIntegratorHasTheClosedFormSolution) {
         P = care.computeSteadyStateRiccatiMatrix(Q, R, A, B, false, iterative);
         EXPECT_LT((P - Pexact).cwiseAbs().maxCoeff(), 1e-12) << "iterative " << iterative;
     }
+    // Every path through LQR::compute: the diagonal-R shortcut and the iterative CARE too.
     LQR<2, 1> lqr;
-    Eigen::Matrix<double, 1, 2> K;
-    ASSERT_TRUE(lqr.compute(Q, R, A, B, K));
-    EXPECT_NEAR(K(0), 1.0, 1e-12);
-    EXPECT_NEAR(K(1), std::sqrt(3.0), 1e-12);
+    for (bool RisDiagonal : {false, true})
+        for (bool iterative : {false, true}) {
+            Eigen::Matrix<double, 1, 2> K;
+            ASSERT_TRUE(lqr.compute(Q, R, A, B, K, RisDiagonal, iterative));
+            EXPECT_NEAR(K(0), 1.0, 1e-12) << RisDiagonal << iterative;
+            EXPECT_NEAR(K(1), std::sqrt(3.0), 1e-12) << RisDiagonal << iterative;
+        }
 }
 
 TEST(CARE, MatchesScipyWithSmallResidualAndStableClosedLoop) {
@@ -116,6 +120,7 @@ TEST(DARE, IterativeAndDoublingMatchScipy) {
     const Eigen::Matrix3d P2 = dare.solveDoubling(Q, R, A, B, K2);
     EXPECT_LT((P1 - Pref).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LT((P2 - Pref).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LT((DARE<3, 1>::residual(Q, R, A, B, P1)), 1e-9);
     EXPECT_LT((DARE<3, 1>::residual(Q, R, A, B, P2)), 1e-9);
     EXPECT_LT((K1 - K2).cwiseAbs().maxCoeff(), 1e-9);
     // u = K x stabilises: spectral radius below 1 (the open loop has one above 1).

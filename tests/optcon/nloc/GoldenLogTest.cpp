@@ -1,5 +1,5 @@
-// Golden iteration log: the cost sequence of iLQR and GNMS on a fixed pendulum swing-up, stored
-// from a reviewed run (this file's first version, g++ 12.2, x86-64) and compared within a
+// Golden iteration log: the cost sequence of iLQR, GNMS and GNMS(5) on a fixed pendulum swing-up,
+// stored from a reviewed run (this file's first version, g++ 12.2, x86-64) and compared within a
 // relative 1e-8, so that any change of the algorithm's numbers is noticed.
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 using namespace ct::optcon;
 
 namespace {
-std::vector<double> costSequence(NLOptConSettings::NLOCP_ALGORITHM algorithm) {
+std::vector<double> costSequence(NLOptConSettings::NLOCP_ALGORITHM algorithm, int K_shot = 1) {
     constexpr double dt = 0.05;
     constexpr int K = 40;
     const auto problem = ct_test::pendulumProblem(K * dt);
-    auto settings = ct_test::tightSettings(algorithm, 1, dt);
+    auto settings = ct_test::tightSettings(algorithm, K_shot, dt);
     settings.max_iterations = 8;
     NLOptConSolver<2, 1> solver(problem, settings);
     solver.setInitialGuess(ct_test::pendulumGuess(K, dt, true));
@@ -50,4 +50,13 @@ TEST(GoldenLog, GNMSPendulum) {
                    {4.7081024283363515, 4.9103322304989367, 4.3494013327309169, 4.3243831020347452,
                     4.3230953783130621, 4.323026357452723, 4.3230226055626506, 4.3230224009250744,
                     4.3230223897548132});
+}
+
+TEST(GoldenLog, GNMS5Pendulum) {
+    // Shots of five stages: the first cost is that of eight rollouts from the gapped states; it
+    // ends at the optimum the other two reach (4.32302239).
+    expectSequence(costSequence(NLOptConSettings::GNMS, 5),
+                   {77.731166603668072, 5.2500036557276761, 4.3896913051858855, 4.3262505972140026,
+                    4.3231927507740862, 4.323031617194224, 4.3230228920117453, 4.3230224165555615,
+                    4.3230223906081005});
 }

@@ -88,6 +88,18 @@ TEST(NoAllocation, ILQRIterationWithIntegratorAndForwardEuler) {
     EXPECT_EQ(allocationsDuringIterations(s), 0);
 }
 
+TEST(NoAllocation, MultipleShootingIterationsOnOneAndTwoThreads) {
+    // GNMS(5): shots of five stages; and GNMS on two threads (the pipelined preparation).
+    auto shots = ct_test::tightSettings(NLOptConSettings::GNMS, 5, 0.05);
+    EXPECT_EQ(allocationsDuringIterations(shots), 0);
+    for (const bool pipelined : {true, false}) {
+        auto threads = ct_test::tightSettings(NLOptConSettings::GNMS, 1, 0.05);
+        threads.nThreads = 2;
+        threads.pipelineBackwardPass = pipelined;
+        EXPECT_EQ(allocationsDuringIterations(threads), 0) << "pipelined " << pipelined;
+    }
+}
+
 namespace {
 // MPC cycles (warm start shifted in place, one GNMS iteration, the policy handed out) after the
 // first few, with `threads` solver threads.

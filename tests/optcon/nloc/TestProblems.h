@@ -87,6 +87,22 @@ public:
     }
 };
 
+//! The quadrotor problem's weights (diagonals) and targets: hover thrust at p = (1, 0.5, 0.3).
+struct QuadrotorWeights {
+    Eigen::Matrix<double, 12, 1> q, qf, xTarget;
+    Eigen::Vector4d r, uTarget;
+    QuadrotorWeights() {
+        Eigen::Matrix<double, 12, 1> qd;
+        qd << 10, 10, 10, 1, 1, 1, 1, 1, 1, 0.1, 0.1, 0.1;
+        q = 0.1 * qd;
+        qf = 10.0 * qd;
+        r << 0.1, 10, 10, 10;
+        xTarget.setZero();
+        xTarget.head<3>() << 1.0, 0.5, 0.3;
+        uTarget << 9.81, 0, 0, 0;
+    }
+};
+
 //! Point-to-point flight of the quadrotor to p = (1, 0.5, 0.3) around hover thrust (9.81).
 inline ct::optcon::ContinuousOptConProblem<12, 4> quadrotorProblem(double tf,
                                                                    const std::string& jitName) {
@@ -94,14 +110,12 @@ inline ct::optcon::ContinuousOptConProblem<12, 4> quadrotorProblem(double tf,
     auto linearizer = std::make_shared<ct::core::ADCodegenLinearizer<12, 4>>(
         std::make_shared<QuadrotorSystem<ct::core::ADCGScalar>>());
     linearizer->compileJIT(jitName);
-    Eigen::Matrix<double, 12, 1> qd;
-    qd << 10, 10, 10, 1, 1, 1, 1, 1, 1, 0.1, 0.1, 0.1;
-    const Eigen::Matrix<double, 12, 12> Q = (0.1 * qd).asDiagonal();
-    const Eigen::Matrix<double, 12, 12> Qf = (10.0 * qd).asDiagonal();
-    const Eigen::Matrix4d R = Eigen::Vector4d(0.1, 10, 10, 10).asDiagonal();
-    Eigen::Matrix<double, 12, 1> xT = Eigen::Matrix<double, 12, 1>::Zero();
-    xT.head<3>() << 1.0, 0.5, 0.3;
-    const Eigen::Vector4d uHover(9.81, 0, 0, 0);
+    const QuadrotorWeights w;
+    const Eigen::Matrix<double, 12, 12> Q = w.q.asDiagonal();
+    const Eigen::Matrix<double, 12, 12> Qf = w.qf.asDiagonal();
+    const Eigen::Matrix4d R = w.r.asDiagonal();
+    const Eigen::Matrix<double, 12, 1> xT = w.xTarget;
+    const Eigen::Vector4d uHover = w.uTarget;
     auto cost = std::make_shared<CostFunctionAnalytical<12, 4>>();
     cost->addIntermediateTerm(std::make_shared<TermQuadratic<12, 4>>(Q, R, xT, uHover));
     cost->addFinalTerm(

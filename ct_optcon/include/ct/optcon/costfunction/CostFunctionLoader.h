@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../common/ConfigFile.h"
+#include "../common/MatrixChecks.h"
 #include "CostFunctionQuadratic.h"
 #include "activation/BarrierActivation.h"
 #include "activation/LinearActivation.h"
@@ -98,6 +99,14 @@ void loadCostFunctionTerms(const std::string& filename,
             if (kind == "quadratic" || kind == "quadratic-multiplicative") {
                 checkKeys(w, {"Q", "R", "x_des", "u_des"}, "weights.");
                 const Eigen::MatrixXd Q = matrix("Q", n, n, true), R = matrix("R", m, m, true);
+                // Checked here too, so that the error names the matrix's key.
+                for (const auto& [key, W] : {std::make_pair("Q", &Q), std::make_pair("R", &R)}) {
+                    try {
+                        checkWeight(*W, 0.0, kind + " term", key);
+                    } catch (const ct::Error& e) {
+                        throw fail(std::string("weights.") + key, e.what());
+                    }
+                }
                 const Eigen::VectorXd xd = matrix("x_des", n, 1, false);
                 const Eigen::VectorXd ud = matrix("u_des", m, 1, false);
                 if (kind == "quadratic")

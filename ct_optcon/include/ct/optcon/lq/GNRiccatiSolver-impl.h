@@ -7,16 +7,7 @@ namespace optcon {
 
 template <int N, int M>
 GNRiccatiSolver<N, M>::GNRiccatiSolver(const RiccatiRegularization& settings) {
-    setRegularization(settings);
-}
-
-template <int N, int M>
-void GNRiccatiSolver<N, M>::setRegularization(const RiccatiRegularization& settings) {
-    if (!(settings.epsilon >= 0.0) || !std::isfinite(settings.epsilon))
-        throw ct::Error(
-            "GNRiccatiSolver: the regularisation epsilon must be finite and >= 0, got " +
-            std::to_string(settings.epsilon));
-    settings_ = settings;
+    this->setRegularization(settings);
 }
 
 template <int N, int M>
@@ -44,12 +35,12 @@ void GNRiccatiSolver<N, M>::allocateWorkspace() {
 template <int N, int M>
 void GNRiccatiSolver<N, M>::regularize(int k) {
     const Eigen::Index m = H_.rows();
-    if (settings_.fixedHessianCorrection) {
+    if (this->regularization_.fixedHessianCorrection) {
         Hreg_ = H_;
-        hessianShifted_ = settings_.epsilon > 0.0;
+        hessianShifted_ = this->regularization_.epsilon > 0.0;
         if (hessianShifted_)
-            Hreg_.diagonal().array() += settings_.epsilon;
-        if (settings_.recordSmallestEigenvalue) {
+            Hreg_.diagonal().array() += this->regularization_.epsilon;
+        if (this->regularization_.recordSmallestEigenvalue) {
             eig_.compute(H_, Eigen::EigenvaluesOnly);
             this->smallestEigenvalue_ =
                 std::min(this->smallestEigenvalue_, eig_.eigenvalues().minCoeff());
@@ -59,10 +50,10 @@ void GNRiccatiSolver<N, M>::regularize(int k) {
         const auto& lambda = eig_.eigenvalues();
         this->smallestEigenvalue_ = std::min(this->smallestEigenvalue_, lambda.minCoeff());
         const auto& V = eig_.eigenvectors();
-        hessianShifted_ = lambda.minCoeff() < settings_.epsilon;
+        hessianShifted_ = lambda.minCoeff() < this->regularization_.epsilon;
         Hreg_.setZero();
         for (Eigen::Index i = 0; i < m; ++i) {
-            const double l = std::max(lambda(i), settings_.epsilon);
+            const double l = std::max(lambda(i), this->regularization_.epsilon);
             Hreg_.noalias() += l * V.col(i) * V.col(i).transpose();
         }
     }
@@ -71,7 +62,7 @@ void GNRiccatiSolver<N, M>::regularize(int k) {
         std::ostringstream os;
         os << "GNRiccatiSolver: the control Hessian R + B'SB at stage " << k
            << " is not positive definite; raise the regularisation epsilon (now "
-           << settings_.epsilon << ") or make R positive definite";
+           << this->regularization_.epsilon << ") or make R positive definite";
         throw ct::Error(os.str());
     }
 }

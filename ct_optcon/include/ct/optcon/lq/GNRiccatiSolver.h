@@ -8,14 +8,6 @@
 namespace ct {
 namespace optcon {
 
-//! How GNRiccatiSolver keeps the control Hessian H = R + B'SB positive definite.
-struct RiccatiRegularization {
-    //! true: H + epsilon I (a fixed shift); false: eigenvalues of H below epsilon raised to it.
-    bool fixedHessianCorrection = true;
-    double epsilon = 0.0;  //!< shift or eigenvalue floor
-    bool recordSmallestEigenvalue = false;
-};
-
 /**
  * @brief The Riccati recursion for an unconstrained LQOCProblem, O(K) in the horizon.
  *
@@ -39,9 +31,6 @@ public:
 
     explicit GNRiccatiSolver(const RiccatiRegularization& settings = RiccatiRegularization());
 
-    void setRegularization(const RiccatiRegularization& settings);
-    const RiccatiRegularization& getRegularization() const { return settings_; }
-
     void solve() override;
     /**
      * The backward pass stage by stage, for callers that produce the stages' data while it runs
@@ -49,8 +38,9 @@ public:
      * final stage's data is in, then backwardStage(k) for k = K-1 down to 0. Together they are
      * solve().
      */
-    void beginBackwardPass();
-    void backwardStage(int k);
+    bool supportsStagewiseBackwardPass() const override { return true; }
+    void beginBackwardPass() override;
+    void backwardStage(int k) override;
     void computeStatesAndControls() override;
     void computeFeedbackMatrices() override {}  // solve() computes L_k
     void compute_lv() override {}               // solve() computes lv_k
@@ -67,7 +57,6 @@ protected:
 private:
     void regularize(int k);
 
-    RiccatiRegularization settings_;
     std::vector<StateMatrixT> S_;
     std::vector<StateVectorT> sv_;
     // Per-stage workspace, sized by allocateWorkspace.

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "../problem/LQOCProblem.h"
@@ -8,12 +10,22 @@
 namespace ct {
 namespace optcon {
 
+//! How an LQ solver keeps the control Hessian H = R + B'SB positive definite.
+struct RiccatiRegularization {
+    //! true: H + epsilon I (a fixed shift); false: eigenvalues of H below epsilon raised to it.
+    bool fixedHessianCorrection = true;
+    double epsilon = 0.0;  //!< shift or eigenvalue floor
+    bool recordSmallestEigenvalue = false;
+};
+
 /**
  * @brief The interface of the solvers for an LQOCProblem: the optimal deviations dx_k, du_k and
  * the affine policy du_k = lv_k + L_k dx_k.
  *
  * setProblem sizes every workspace, so that solve() allocates nothing as long as the number of
- * stages and the dimensions stay the same.
+ * stages and the dimensions stay the same. NLOptConSolver takes its LQ solver through this
+ * interface (NLOptConSolver::setLQSolver); a solver whose backward pass can run stage by stage
+ * (supportsStagewiseBackwardPass) lets it overlap the linearisation with the backward pass.
  * Usage: `solver.setProblem(lq); solver.solve(); solver.computeStatesAndControls();`
  */
 template <int STATE_DIM, int CONTROL_DIM>
@@ -47,6 +59,27 @@ public:
     virtual void computeFeedbackMatrices() = 0;
     virtual void compute_lv() = 0;
 
+    //! Hessian regularisation; solvers that have none may ignore it. Throws on epsilon < 0.
+    virtual void setRegularization(const RiccatiRegularization& settings) {
+        if (!(settings.epsilon >= 0.0) || !std::isfinite(settings.epsilon))
+            throw ct::Error("LQOCSolver: the regularisation epsilon must be finite and >= 0, got " +
+                            std::to_string(settings.epsilon));
+        regularization_ = settings;
+    }
+    const RiccatiRegularization& getRegularization() const { return regularization_; }
+
+    /**
+     * Whether solve() can be split into beginBackwardPass() (once the final stage's data is in)
+     * followed by backwardStage(k) for k = K-1 down to 0, each needing only stages >= k. Solvers
+     * that factorise the whole problem at once (interior point, dense KKT) return false and
+     * keep the defaults, which throw.
+     */
+    virtual bool supportsStagewiseBackwardPass() const { return false; }
+    virtual void beginBackwardPass() {
+        throw ct::Error("LQOCSolver: this solver has no stage-wise backward pass (call solve())");
+    }
+    virtual void backwardStage(int /*k*/) { beginBackwardPass(); }
+
     const std::vector<StateVectorT>& getSolutionState() const { return x_sol_; }
     const std::vector<ControlVectorT>& getSolutionControl() const { return u_sol_; }
     const std::vector<FeedbackMatrixT>& getFeedback() const { return L_; }
@@ -62,6 +95,7 @@ protected:
     std::vector<ControlVectorT> u_sol_;
     std::vector<FeedbackMatrixT> L_;
     std::vector<ControlVectorT> lv_;
+    RiccatiRegularization regularization_;
     double smallestEigenvalue_ = 0.0;
 };
 

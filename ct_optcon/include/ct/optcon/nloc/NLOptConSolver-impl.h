@@ -114,8 +114,10 @@ void NLOptConSolver<N, M>::build() {
     RiccatiRegularization reg;
     reg.epsilon = settings_.epsilon;
     reg.fixedHessianCorrection = settings_.fixedHessianCorrection;
-    riccati_.setRegularization(reg);
-    riccati_.setProblem(lq_);
+    if (!lqSolver_)
+        lqSolver_ = std::make_shared<GNRiccatiSolver<N, M>>();
+    lqSolver_->setRegularization(reg);
+    lqSolver_->setProblem(lq_);
 
     records_.clear();
     records_.reserve(static_cast<std::size_t>(std::max(settings_.max_iterations, 1)) + 1);
@@ -180,9 +182,9 @@ void NLOptConSolver<N, M>::linearizeStage(Worker& w, int k) {
 
 template <int N, int M>
 bool NLOptConSolver<N, M>::rolloutCandidate(double alpha, bool useStep) {
-    const auto& dx = riccati_.getSolutionState();
-    const auto& L = riccati_.getFeedback();
-    const auto& lv = riccati_.get_lv();
+    const auto& dx = lqSolver_->getSolutionState();
+    const auto& L = lqSolver_->getFeedback();
+    const auto& lv = lqSolver_->get_lv();
     const int numShots = (K_ + shotLength_ - 1) / shotLength_;
     std::atomic<bool> finite{true};
     auto shot = [&](int s, int t) {
@@ -364,7 +366,8 @@ void NLOptConSolver<N, M>::prepareIteration() {
     if (!initialized_)
         throw ct::Error("NLOptConSolver: no initial guess (call setInitialGuess first)");
     current_ = IterationRecord();
-    if (pool_->size() > 1 && settings_.pipelineBackwardPass) {
+    if (pool_->size() > 1 && settings_.pipelineBackwardPass &&
+        lqSolver_->supportsStagewiseBackwardPass()) {
         prepareIterationPipelined();
         prepared_ = true;
         return;
@@ -382,7 +385,7 @@ void NLOptConSolver<N, M>::prepareIteration() {
     const auto t1 = std::chrono::steady_clock::now();
     current_.timeLinearization = nloc_detail::seconds(t0, t1);
     try {
-        riccati_.solve();
+        lqSolver_->solve();
     } catch (const ct::Error& e) {
         lastError_ = e.what();
         status_ = SolverStatus::DIVERGED;
@@ -452,11 +455,11 @@ void NLOptConSolver<N, M>::prepareIterationPipelined() {
         // throws out of the pool, which waits for the others to finish their claims.
         if (!waitFor(K_))
             return;
-        riccati_.beginBackwardPass();
+        lqSolver_->beginBackwardPass();
         for (int k = K_ - 1; k >= 0; --k) {
             if (!waitFor(k))
                 return;
-            riccati_.backwardStage(k);
+            lqSolver_->backwardStage(k);
         }
     };
     try {
@@ -498,9 +501,9 @@ bool NLOptConSolver<N, M>::finishIteration() {
     prepared_ = false;
     const auto t0 = std::chrono::steady_clock::now();
     lq_->dx0_ = problem_.getInitialState() - x_[0];
-    riccati_.computeStatesAndControls();
-    const auto& dx = riccati_.getSolutionState();
-    const auto& du = riccati_.getSolutionControl();
+    lqSolver_->computeStatesAndControls();
+    const auto& dx = lqSolver_->getSolutionState();
+    const auto& du = lqSolver_->getSolutionControl();
     double dmerit = 0.0;
     bool finite = true;
     // A new initial state is taken in full at every step size, so dx_0 is not part of the
@@ -662,7 +665,7 @@ bool NLOptConSolver<N, M>::solve() {
 
 template <int N, int M>
 const typename NLOptConSolver<N, M>::PolicyT& NLOptConSolver<N, M>::getSolution() {
-    const auto& L = riccati_.getFeedback();
+    const auto& L = lqSolver_->getFeedback();
     gains_.assign(L.begin(), L.end());  // reuses its storage
     policy_.update(x_, u_, gains_, settings_.dt, 0.0);
     return policy_;
@@ -751,6 +754,16 @@ void NLOptConSolver<N, M>::changeNonlinearSystem(const typename ProblemT::System
                          FeedbackMatrixT::Zero(problem_.controlDim(), problem_.stateDim()));
         setInitialGuess(PolicyT(x, u, K, settings_.dt));
     }
+}
+
+template <int N, int M>
+void NLOptConSolver<N, M>::setLQSolver(const std::shared_ptr<LQOCSolver<N, M>>& lqSolver) {
+    if (!lqSolver)
+        throw ct::Error("NLOptConSolver::setLQSolver: the LQ solver is null");
+    lqSolver->setRegularization(lqSolver_->getRegularization());
+    lqSolver->setProblem(lq_);
+    lqSolver_ = lqSolver;
+    prepared_ = false;
 }
 
 template <int N, int M>

@@ -138,6 +138,17 @@ public:
     void changeNonlinearSystem(const typename ProblemT::SystemPtr& system);
     void changeLinearSystem(const typename ProblemT::LinearPtr& linearSystem);
 
+    /**
+     * The solver of the LQ subproblem (GNRiccatiSolver by default). It gets the epsilon
+     * regularisation of the settings and this solver's LQOCProblem; the iterate is kept, the
+     * next iteration uses the new solver. The pipelined preparation needs
+     * supportsStagewiseBackwardPass(); other solvers run after the whole linearisation.
+     */
+    void setLQSolver(const std::shared_ptr<LQOCSolver<STATE_DIM, CONTROL_DIM>>& lqSolver);
+    const std::shared_ptr<LQOCSolver<STATE_DIM, CONTROL_DIM>>& getLQSolver() const {
+        return lqSolver_;
+    }
+
 private:
     struct Worker;  // per-thread clones of system, integrator, linearisation and cost
 
@@ -177,7 +188,7 @@ private:
 
     std::shared_ptr<LQOCProblem<STATE_DIM, CONTROL_DIM>> lq_;
     std::vector<std::atomic<int>> stageReady_;  // stage k of lq_ linearised (pipelined prepare)
-    GNRiccatiSolver<STATE_DIM, CONTROL_DIM> riccati_;
+    std::shared_ptr<LQOCSolver<STATE_DIM, CONTROL_DIM>> lqSolver_;  // GNRiccatiSolver by default
 
     PolicyT policy_;
     FeedbackArrayT gains_;  // the Riccati gains as the policy's array
