@@ -18,6 +18,7 @@ set(CORE_TESTS
   derivatives/ExpressionGraphTest
   derivatives/DerivativesCodegenTest
   derivatives/ReferenceFunctionsTest
+  derivatives/EnginesAgreeTest
   linearization/LinearizersTest
   sensitivity/SensitivityApproximationTest
   sensitivity/SensitivityIntegratorTest)

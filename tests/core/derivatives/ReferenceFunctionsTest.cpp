@@ -7,17 +7,12 @@
 #include <random>
 
 #include "AnalyticJacobians.h"
+#include "JitTestSettings.h"
 #include "ReferenceFunctions.h"
 
 using namespace ct::core;
 
 namespace {
-codegen::JitSettings testSettings() {
-    codegen::JitSettings s;
-    s.cacheDir = ::testing::TempDir() + "ct-jit-cache-test";
-    return s;
-}
-
 template <int IN>
 Eigen::Matrix<double, IN, 1> testPoint() {
     Eigen::Matrix<double, IN, 1> x;
@@ -37,7 +32,7 @@ void checkEngines(const char* name, bool withHessian) {
     const Eigen::Matrix<double, OUT, IN> J = ad.jacobian(x);
     EXPECT_LT((nd.jacobian(x) - J).cwiseAbs().maxCoeff(), 1e-6) << name;
     EXPECT_LT((cg.jacobian(x) - J).cwiseAbs().maxCoeff(), 1e-12) << name << " (interpreted)";
-    cg.compileJIT(name, testSettings());
+    cg.compileJIT(name, ct_test::jitTestSettings());
     EXPECT_LT((cg.jacobian(x) - J).cwiseAbs().maxCoeff(), 1e-12) << name << " (compiled)";
     if (withHessian) {
         const Eigen::Matrix<double, OUT, 1> w =
@@ -75,7 +70,7 @@ template <int IN, int OUT, typename F, typename Analytic>
 void checkAgainstAnalytic(const char* name) {
     DerivativesAD<IN, OUT> ad(F{});
     DerivativesCodegen<IN, OUT> cg(F{}, IN, OUT, codegen::DifferentiationMode::Auto, false);
-    cg.compileJIT(name, testSettings());
+    cg.compileJIT(name, ct_test::jitTestSettings());
     ASSERT_TRUE(cg.isCompiled());
     Eigen::Matrix<double, OUT, IN> J;
     int index = 0;

@@ -2,6 +2,8 @@
 #include <ct/core/core.h>
 #include <gtest/gtest.h>
 
+#include "../derivatives/JitTestSettings.h"
+
 using namespace ct::core;
 
 namespace {
@@ -142,8 +144,7 @@ TEST(ADCodegenLinearizer, InterpretedAndCompiledMatchTheAnalyticJacobians) {
     analytic(kX, kU, A, B);
     ADCodegenLinearizer<3, 2> lin(std::make_shared<TestPlant<ADCGScalar>>());
     EXPECT_LT((lin.getDerivativeState(kX, kU) - A).cwiseAbs().maxCoeff(), 1e-14);
-    codegen::JitSettings settings;
-    settings.cacheDir = ::testing::TempDir() + "ct-jit-cache-test";
+    const codegen::JitSettings settings = ct_test::jitTestSettings();
     lin.compileJIT("ct_test_plant_linearizer", settings);
     ASSERT_TRUE(lin.isCompiled());
     Eigen::Matrix3d Aout;
@@ -165,8 +166,7 @@ TEST(DiscreteLinearizers, GeneratedCodeMatchesAD) {
     const Eigen::Matrix<double, 1, 1> u = Eigen::Matrix<double, 1, 1>::Constant(0.8);
     DiscreteSystemLinearizerAD<2, 1> ad(std::make_shared<TestMap<ADScalar>>());
     DiscreteSystemLinearizerADCG<2, 1> cg(std::make_shared<TestMap<ADCGScalar>>());
-    codegen::JitSettings settings;
-    settings.cacheDir = ::testing::TempDir() + "ct-jit-cache-test";
+    const codegen::JitSettings settings = ct_test::jitTestSettings();
     cg.compileJIT("ct_test_discrete_map", settings);
     Eigen::Matrix2d Aa, Ac;
     Eigen::Vector2d Ba, Bc;
@@ -198,4 +198,56 @@ TEST(DiscreteLinearizers, GeneratedCodeRefusesStageDependentMaps) {
     EXPECT_THROW(
         (DiscreteSystemLinearizerADCG<1, 1>(std::make_shared<StageDependentMap<ADCGScalar>>())),
         ct::Error);
+}
+
+TEST(ADCodegenLinearizer, ClonesShareTheCompiledCodeWithoutCompilingAgain) {
+    Eigen::Matrix3d A;
+    Eigen::Matrix<double, 3, 2> B;
+    analytic(kX, kU, A, B);
+    const codegen::JitSettings settings = ct_test::jitTestSettings();
+    ADCodegenLinearizer<3, 2> lin(std::make_shared<TestPlant<ADCGScalar>>());
+    std::unique_ptr<ADCodegenLinearizer<3, 2>> early(lin.clone());
+    lin.compileJIT("ct_test_plant_linearizer_clones", settings);
+    const std::size_t compiles = codegen::JitCompiler::compilerInvocations();
+    std::unique_ptr<ADCodegenLinearizer<3, 2>> late(lin.clone());
+    EXPECT_EQ(codegen::JitCompiler::compilerInvocations(), compiles);
+    Eigen::Matrix3d A0, A1;
+    Eigen::Matrix<double, 3, 2> B0, B1;
+    lin.getDerivatives(A0, B0, kX, kU, 0.0);
+    EXPECT_LT((A0 - A).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LT((B0 - B).cwiseAbs().maxCoeff(), 1e-14);
+    for (ADCodegenLinearizer<3, 2>* copy : {early.get(), late.get()}) {
+        EXPECT_TRUE(copy->isCompiled());
+        copy->getDerivatives(A1, B1, kX, kU, 0.0);
+        EXPECT_EQ(A1, A0);
+        EXPECT_EQ(B1, B0);
+    }
+    EXPECT_EQ(codegen::JitCompiler::compilerInvocations(), compiles);
+}
+
+TEST(DiscreteLinearizers, GeneratedCodeClonesShareTheCompiledCode) {
+    const Eigen::Vector2d x(0.5, -0.2);
+    const Eigen::Matrix<double, 1, 1> u = Eigen::Matrix<double, 1, 1>::Constant(0.8);
+    Eigen::Matrix2d A;
+    A << 1, 0.1, -0.1 * std::cos(0.5) + 0.1 * 0.8, 1;
+    const Eigen::Vector2d B(0, 0.1 * 0.5);
+    const codegen::JitSettings settings = ct_test::jitTestSettings();
+    DiscreteSystemLinearizerADCG<2, 1> cg(std::make_shared<TestMap<ADCGScalar>>());
+    std::unique_ptr<DiscreteSystemLinearizerADCG<2, 1>> early(cg.clone());
+    cg.compileJIT("ct_test_discrete_map_clones", settings);
+    const std::size_t compiles = codegen::JitCompiler::compilerInvocations();
+    std::unique_ptr<DiscreteSystemLinearizerADCG<2, 1>> late(cg.clone());
+    EXPECT_EQ(codegen::JitCompiler::compilerInvocations(), compiles);
+    Eigen::Matrix2d A0, A1;
+    Eigen::Vector2d B0, B1;
+    cg.getAandB(x, u, 0, A0, B0);
+    EXPECT_LT((A0 - A).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((B0 - B).cwiseAbs().maxCoeff(), 1e-15);
+    for (DiscreteSystemLinearizerADCG<2, 1>* copy : {early.get(), late.get()}) {
+        EXPECT_TRUE(copy->isCompiled());
+        copy->getAandB(x, u, 3, A1, B1);
+        EXPECT_EQ(A1, A0);
+        EXPECT_EQ(B1, B0);
+    }
+    EXPECT_EQ(codegen::JitCompiler::compilerInvocations(), compiles);
 }

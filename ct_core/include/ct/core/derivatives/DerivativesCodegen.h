@@ -1,9 +1,11 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,9 @@ namespace core {
  * structurally non-zero entries) and the Hessian of w^T f are built on the graph, emitted as C in
  * chunks, compiled by the system compiler and loaded (compileJIT, cached on disk). Until then the
  * graph is interpreted, which gives the same numbers slowly. Sparsity patterns are exact.
+ * Clones share the graph and the compiled code, whether made before or after compileJIT: a
+ * clone made before uses the code as soon as it is published, and compileJIT may run while clones
+ * evaluate on other threads (they interpret until then). Each object is still for one thread.
  * Usage: `DerivativesCodegen<3, 2> d(f); d.compileJIT("my_f"); const auto& J = d.jacobian(x);`
  */
 template <int IN_DIM, int OUT_DIM>
@@ -60,29 +65,36 @@ public:
         const codegen::SparseNodes H =
             withHessian ? codegen::buildHessian(*graph, outputs, weights, inputDim)
                         : codegen::SparseNodes();
-        shared_ = std::make_shared<Shared>(Shared{graph, outputs, J, H, nullptr, {}, {}, {}});
+        shared_ = std::make_shared<Shared>(graph, std::move(outputs), J, H);
         resizeBuffers();
     }
 
     DerivativesCodegen* clone() const override { return new DerivativesCodegen(*this); }
 
-    //! Compiles the value, Jacobian and Hessian functions (or loads them from the cache).
-    //! Clones share the compiled code.
+    //! Compiles the value, Jacobian and Hessian functions (or loads them from the cache) for
+    //! this object and all its clones, those made before included. Safe to call while clones
+    //! evaluate on other threads.
     void compileJIT(const std::string& name = "ct_derivatives",
                     const codegen::JitSettings& settings = codegen::JitSettings()) {
         auto& s = *shared_;
-        s.library = codegen::JitCompiler::compile(name, source(name), settings);
-        s.forward = reinterpret_cast<Fn>(s.library->symbol(name + "_forward"));
-        s.jacobian = reinterpret_cast<Fn>(s.library->symbol(name + "_jacobian"));
-        s.hessian = reinterpret_cast<Fn>(s.library->symbol(name + "_hessian"));
+        std::lock_guard<std::mutex> lock(s.compileMutex);
+        auto c = std::make_unique<Compiled>();
+        c->library = codegen::JitCompiler::compile(name, source(name), settings);
+        c->forward = reinterpret_cast<Fn>(c->library->symbol(name + "_forward"));
+        c->jacobian = reinterpret_cast<Fn>(c->library->symbol(name + "_jacobian"));
+        c->hessian = reinterpret_cast<Fn>(c->library->symbol(name + "_hessian"));
         using SizeFn = int (*)();
         const int work =
-            std::max({reinterpret_cast<SizeFn>(s.library->symbol(name + "_forward_work_size"))(),
-                      reinterpret_cast<SizeFn>(s.library->symbol(name + "_jacobian_work_size"))(),
-                      reinterpret_cast<SizeFn>(s.library->symbol(name + "_hessian_work_size"))()});
-        work_.assign(static_cast<std::size_t>(std::max(work, 1)), 0.0);
+            std::max({reinterpret_cast<SizeFn>(c->library->symbol(name + "_forward_work_size"))(),
+                      reinterpret_cast<SizeFn>(c->library->symbol(name + "_jacobian_work_size"))(),
+                      reinterpret_cast<SizeFn>(c->library->symbol(name + "_hessian_work_size"))()});
+        c->workSize = static_cast<std::size_t>(std::max(work, 1));
+        // An earlier version stays loaded: a clone on another thread may be inside it right now.
+        const Compiled* published = c.get();
+        s.versions.push_back(std::move(c));
+        s.compiled.store(published, std::memory_order_release);
     }
-    bool isCompiled() const { return shared_->library != nullptr; }
+    bool isCompiled() const { return compiled() != nullptr; }
 
     //! The C source of the three functions (what compileJIT compiles). Unlike generateCode's,
     //! these write the dense, column-major J and (both triangles of) H.
@@ -154,8 +166,8 @@ protected:
     // Compiled code reads x in place and writes straight into the dense result. The value and
     // Jacobian code cannot read the weights: they were built before the nodes that use them.
     void evaluate(const InVectorT& x, OutVectorT& y) override {
-        if (shared_->forward) {
-            shared_->forward(x.data(), y.data(), work_.data());
+        if (const Compiled* c = compiled()) {
+            c->forward(x.data(), y.data(), workFor(*c));
             return;
         }
         interpret(x, nullptr, shared_->outputs, valuesOut_);
@@ -163,8 +175,8 @@ protected:
             y(k) = valuesOut_[static_cast<std::size_t>(k)];
     }
     void evaluateJacobian(const InVectorT& x, JacobianT& J) override {
-        if (shared_->jacobian) {
-            shared_->jacobian(x.data(), J.data(), work_.data());
+        if (const Compiled* c = compiled()) {
+            c->jacobian(x.data(), J.data(), workFor(*c));
             return;
         }
         interpret(x, nullptr, shared_->J.nodes, jacobianOut_);
@@ -173,9 +185,9 @@ protected:
             J(shared_->J.rows[e], shared_->J.cols[e]) = jacobianOut_[e];
     }
     void evaluateHessian(const InVectorT& x, const OutVectorT& w, HessianT& H) override {
-        if (shared_->hessian) {
+        if (const Compiled* c = compiled()) {
             setInputs(x, &w);
-            shared_->hessian(in_.data(), H.data(), work_.data());
+            c->hessian(in_.data(), H.data(), workFor(*c));
             return;
         }
         interpret(x, &w, shared_->H.nodes, hessianOut_);
@@ -189,13 +201,36 @@ protected:
 private:
     using Fn = void (*)(const double*, double*, double*);
     static constexpr std::size_t kChunkSize = 500;  // emitFunction's default
+    struct Compiled {
+        std::shared_ptr<codegen::JitLibrary> library;
+        Fn forward = nullptr, jacobian = nullptr, hessian = nullptr;
+        std::size_t workSize = 1;  // doubles, the largest of the three functions' needs
+    };
+    // What clones share. Only compileJIT writes it after construction: it builds a complete
+    // Compiled and publishes it with one release store, so an evaluating clone sees either no
+    // code or all of it, never function pointers without their work size.
     struct Shared {
+        Shared(std::shared_ptr<codegen::ExpressionGraph> g, std::vector<int> out,
+               codegen::SparseNodes j, codegen::SparseNodes h)
+            : graph(std::move(g)), outputs(std::move(out)), J(std::move(j)), H(std::move(h)) {}
         std::shared_ptr<codegen::ExpressionGraph> graph;
         std::vector<int> outputs;
         codegen::SparseNodes J, H;
-        std::shared_ptr<codegen::JitLibrary> library;
-        Fn forward = nullptr, jacobian = nullptr, hessian = nullptr;
+        std::mutex compileMutex;  // serialises compileJIT calls from several clones
+        std::vector<std::unique_ptr<const Compiled>> versions;
+        std::atomic<const Compiled*> compiled{nullptr};
     };
+
+    const Compiled* compiled() const { return shared_->compiled.load(std::memory_order_acquire); }
+
+    // The work buffer is per object (clones run on different threads), sized here rather than
+    // in compileJIT because a clone made earlier never saw that call: one allocation per object
+    // after compiling, none per call after that.
+    double* workFor(const Compiled& c) {
+        if (work_.size() < c.workSize)
+            work_.assign(c.workSize, 0.0);
+        return work_.data();
+    }
 
     static void writeFile(const std::string& path, const std::string& text) {
         std::ofstream out(path);

@@ -17,7 +17,8 @@ namespace core {
  *
  * The dynamics are traced once with z = [x; u; t]; the Jacobian is built on the graph (only its
  * structurally non-zero entries) and compiled by compileJIT(), cached on disk. Before that the
- * graph is interpreted. Clones share the compiled code. Usage:
+ * graph is interpreted. Clones share the compiled code, including clones made before compileJIT
+ * (see DerivativesCodegen). Usage:
  * `ADCodegenLinearizer<2, 1> lin(std::make_shared<Pendulum<ADCGScalar>>());
  * lin.compileJIT("pendulum");`
  */

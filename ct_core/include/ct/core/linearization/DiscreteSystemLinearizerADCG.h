@@ -17,7 +17,8 @@ namespace core {
  *
  * The map is traced once with z = [x; u]; it must not depend on the stage index n (checked at
  * construction by tracing it for two stages; a map that does throws). compileJIT() compiles the
- * code, cached on disk, and clones share it. Usage:
+ * code, cached on disk, and clones share it, including clones made before compileJIT (see
+ * DerivativesCodegen). Usage:
  * `DiscreteSystemLinearizerADCG<2, 1> lin(std::make_shared<MyMap<ADCGScalar>>());
  * lin.compileJIT("map");`
  */

@@ -7,6 +7,7 @@
 
 #include "../systems/LinearSystem.h"
 #include "../systems/discrete/DiscreteLinearSystem.h"
+#include "../types/Dimensions.h"
 
 namespace ct {
 namespace core {
@@ -34,7 +35,9 @@ struct SensitivityApproximationSettings {
 /**
  * @brief Discrete sensitivities A_n, B_n of x_{n+1} = A_n x_n + B_n u_n from the continuous
  * Jacobians A(x, u, t), B(x, u, t) of a LinearSystem, by a low-order rule or the matrix
- * exponential (see SensitivityApproximationSettings); t_n = t_0 + n dt.
+ * exponential (see SensitivityApproximationSettings); t_n = t_0 + n dt. With dynamic sizes every
+ * work matrix is sized at construction, so getAandB allocates nothing, except inside Eigen's
+ * matrix exponential (MATRIX_EXPONENTIAL).
  *
  * Usage: `SensitivityApproximation<2, 1> s(0.01, linearizer,
  * SensitivityApproximationSettings::APPROXIMATION::TUSTIN); s.getAandB(x, u, n, Ad, Bd);`
@@ -59,7 +62,8 @@ public:
           dt_(dt),
           method_(method),
           positionDim_(positionDim),
-          startTime_(startTime) {
+          startTime_(startTime),
+          lu_(this->stateDim()) {
         checkPositiveFinite(dt, "SensitivityApproximation", "dt");
         if (method == APPROXIMATION::SYMPLECTIC_EULER &&
             (positionDim <= 0 || positionDim >= this->stateDim())) {
@@ -69,6 +73,7 @@ public:
                << this->stateDim() << ", got " << positionDim;
             throw ct::Error(os.str());
         }
+        allocate();
     }
     SensitivityApproximation(const SensitivityApproximation& other)
         : Base(other),
@@ -76,45 +81,59 @@ public:
           dt_(other.dt_),
           method_(other.method_),
           positionDim_(other.positionDim_),
-          startTime_(other.startTime_) {}
+          startTime_(other.startTime_),
+          lu_(other.stateDim()) {
+        allocate();
+    }
     SensitivityApproximation* clone() const override { return new SensitivityApproximation(*this); }
 
     void getAandB(const StateVectorT& x, const ControlVectorT& u, const int n, StateMatrixT& Ad,
                   StateControlMatrixT& Bd) override {
         const SCALAR t = startTime_ + SCALAR(double(n)) * dt_;
         linearSystem_->getDerivatives(A_, B_, x, u, t);
-        const Eigen::Index nx = A_.rows(), nu = B_.cols();
-        const StateMatrixT I = StateMatrixT::Identity(nx, nx);
+        const Eigen::Index nx = this->stateDim(), nu = this->controlDim();
+        if (A_.rows() != nx || A_.cols() != nx || B_.rows() != nx || B_.cols() != nu) {
+            std::ostringstream os;
+            os << "SensitivityApproximation: the linear system returned A " << A_.rows() << " x "
+               << A_.cols() << " and B " << B_.rows() << " x " << B_.cols() << ", expected " << nx
+               << " x " << nx << " and " << nx << " x " << nu;
+            throw ct::Error(os.str());
+        }
         switch (method_) {
             case APPROXIMATION::FORWARD_EULER:
-                Ad = I + dt_ * A_;
+                Ad = dt_ * A_;
+                Ad.diagonal().array() += SCALAR(1);
                 Bd = dt_ * B_;
                 break;
-            case APPROXIMATION::BACKWARD_EULER: {
-                const StateMatrixT inv = (I - dt_ * A_).inverse();
-                Ad = inv;
-                Bd = inv * (dt_ * B_);
+            case APPROXIMATION::BACKWARD_EULER:
+                // A_d = (I - dt A)^-1 and B_d = A_d dt B, both as solves with one factorisation.
+                factorize(-dt_);
+                Ad = lu_.solve(identity_);
+                scaledB_ = dt_ * B_;
+                Bd = lu_.solve(scaledB_);
                 break;
-            }
-            case APPROXIMATION::TUSTIN: {
-                const StateMatrixT inv = (I - SCALAR(0.5) * dt_ * A_).inverse();
-                Ad = inv * (I + SCALAR(0.5) * dt_ * A_);
-                Bd = inv * (dt_ * B_);
+            case APPROXIMATION::TUSTIN:
+                factorize(-SCALAR(0.5) * dt_);
+                work_ = SCALAR(0.5) * dt_ * A_;
+                work_.diagonal().array() += SCALAR(1);
+                Ad = lu_.solve(work_);
+                scaledB_ = dt_ * B_;
+                Bd = lu_.solve(scaledB_);
                 break;
-            }
             case APPROXIMATION::SYMPLECTIC_EULER:
                 symplecticEuler(Ad, Bd);
                 break;
-            case APPROXIMATION::MATRIX_EXPONENTIAL: {
-                Eigen::Matrix<SCALAR, Eigen::Dynamic, Eigen::Dynamic> M =
-                    Eigen::Matrix<SCALAR, Eigen::Dynamic, Eigen::Dynamic>::Zero(nx + nu, nx + nu);
-                M.topLeftCorner(nx, nx) = A_ * dt_;
-                M.topRightCorner(nx, nu) = B_ * dt_;
-                const Eigen::Matrix<SCALAR, Eigen::Dynamic, Eigen::Dynamic> E = M.exp();
-                Ad = E.topLeftCorner(nx, nx);
-                Bd = E.topRightCorner(nx, nu);
+            case APPROXIMATION::MATRIX_EXPONENTIAL:
+                // The zero bottom rows of the block matrix were set at construction.
+                block_.topLeftCorner(nx, nx) = A_ * dt_;
+                block_.topRightCorner(nx, nu) = B_ * dt_;
+                // Eigen's exp() keeps its Pade terms in local matrices (heap ones for dynamic
+                // sizes) and takes no workspace, so this one allocates per call unless the sizes
+                // are fixed; avoiding it would mean a scaling-and-squaring of our own.
+                blockExp_ = block_.exp();
+                Ad = blockExp_.topLeftCorner(nx, nx);
+                Bd = blockExp_.topRightCorner(nx, nu);
                 break;
-            }
         }
     }
 
@@ -128,6 +147,32 @@ private:
         return *system;
     }
 
+    using BlockMatrixT = Eigen::Matrix<SCALAR, addDimensions(STATE_DIM, CONTROL_DIM),
+                                       addDimensions(STATE_DIM, CONTROL_DIM)>;
+
+    // Every work matrix at its final size (lu_ is sized in the constructors), so that no call
+    // resizes one.
+    void allocate() {
+        const Eigen::Index nx = this->stateDim(), nu = this->controlDim();
+        A_.setZero(nx, nx);
+        B_.setZero(nx, nu);
+        identity_.setIdentity(nx, nx);
+        work_.setZero(nx, nx);
+        scaledB_.setZero(nx, nu);
+        block_.setZero(nx + nu, nx + nu);
+        blockExp_.setZero(nx + nu, nx + nu);
+        // Writes every member of the decomposition (its size constructor leaves fixed-size
+        // storage uninitialised, which copies of this object would read).
+        lu_.compute(identity_);
+    }
+
+    // LU of I + c A, in place of an inverse.
+    void factorize(const SCALAR& c) {
+        work_ = c * A_;
+        work_.diagonal().array() += SCALAR(1);
+        lu_.compute(work_);
+    }
+
     // v+ = v + dt (A_vp p + A_vv v + B_v u), then p+ = p + dt (A_pp p + A_pv v+ + B_p u).
     void symplecticEuler(StateMatrixT& Ad, StateControlMatrixT& Bd) const {
         const Eigen::Index np = positionDim_, nv = A_.rows() - positionDim_, nu = B_.cols();
@@ -139,14 +184,16 @@ private:
         Bd.resize(B_.rows(), nu);
         // Velocity rows: v+ = [dt A_vp, I + dt A_vv] x + dt B_v u.
         Ad.bottomLeftCorner(nv, np) = dt_ * Avp;
-        Ad.bottomRightCorner(nv, nv) =
-            Eigen::Matrix<SCALAR, Eigen::Dynamic, Eigen::Dynamic>::Identity(nv, nv) + dt_ * Avv;
+        Ad.bottomRightCorner(nv, nv) = dt_ * Avv;
+        Ad.bottomRightCorner(nv, nv).diagonal().array() += SCALAR(1);
         Bd.bottomRows(nv) = dt_ * B_.bottomRows(nv);
-        // Position rows: p+ = p + dt A_pp p + dt A_pv v+ + dt B_p u.
-        Ad.topRows(np) = dt_ * Apv * Ad.bottomRows(nv);
-        Ad.topLeftCorner(np, np) +=
-            Eigen::Matrix<SCALAR, Eigen::Dynamic, Eigen::Dynamic>::Identity(np, np) + dt_ * App;
-        Bd.topRows(np) = dt_ * B_.topRows(np) + dt_ * Apv * Bd.bottomRows(nv);
+        // Position rows: p+ = p + dt A_pp p + dt A_pv v+ + dt B_p u. They read only the velocity
+        // rows they do not write, hence noalias (no temporary for the products).
+        Ad.topRows(np).noalias() = (dt_ * Apv) * Ad.bottomRows(nv);
+        Ad.topLeftCorner(np, np) += dt_ * App;
+        Ad.topLeftCorner(np, np).diagonal().array() += SCALAR(1);
+        Bd.topRows(np) = dt_ * B_.topRows(np);
+        Bd.topRows(np).noalias() += (dt_ * Apv) * Bd.bottomRows(nv);
     }
 
     std::shared_ptr<LinearSystemT> linearSystem_;
@@ -154,8 +201,10 @@ private:
     APPROXIMATION method_;
     int positionDim_;
     SCALAR startTime_;
-    StateMatrixT A_;
-    StateControlMatrixT B_;
+    StateMatrixT A_, identity_, work_;
+    StateControlMatrixT B_, scaledB_;
+    Eigen::PartialPivLU<StateMatrixT> lu_;
+    BlockMatrixT block_, blockExp_;
 };
 
 }  // namespace core
