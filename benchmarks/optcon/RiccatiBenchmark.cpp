@@ -1,5 +1,6 @@
 // The Riccati backward pass of GNRiccatiSolver: n = 36, m = 12 (the quadruped's sizes), time per
-// stage and achieved GFLOP/s, and the time against the horizon K (it must stay linear).
+// stage and achieved GFLOP/s (with Eigen's GEMM in the same build as the reference), and the time
+// against the horizon K (it must stay linear).
 #include <benchmark/benchmark.h>
 #include <ct/optcon/lq/GNRiccatiSolver.h>
 
@@ -58,8 +59,25 @@ void BM_RiccatiBackward(benchmark::State& state) {
     state.counters["GFLOPs"] = benchmark::Counter(flopsPerStage(n, m) * K * 1e-9,
                                                   benchmark::Counter::kIsIterationInvariantRate);
 }
+
+// The same-run reference for the achieved rate: Eigen's dense product C = A B of n x n matrices
+// in the same build (36: the pass's own size; 256: large enough for Eigen's GEMM to approach
+// what this build can reach).
+void BM_ReferenceGemm(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n), B = Eigen::MatrixXd::Random(n, n);
+    Eigen::MatrixXd C(n, n);
+    for (auto _ : state) {
+        C.noalias() = A * B;
+        benchmark::DoNotOptimize(C.data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["GFLOPs"] =
+        benchmark::Counter(2.0 * n * n * n * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
 }  // namespace
 
+BENCHMARK(BM_ReferenceGemm)->Name("Reference/gemm")->Arg(36)->Arg(256);
 BENCHMARK(BM_RiccatiBackward<36, 12>)->Name("Riccati_n36_m12/fixed")->Arg(100);
 BENCHMARK(BM_RiccatiBackward<Eigen::Dynamic, Eigen::Dynamic>)
     ->Name("Riccati_n36_m12/dynamic")

@@ -22,6 +22,7 @@ void GNRiccatiSolver<N, M>::allocateWorkspace() {
     Sb_.setZero(n);
     H_.setZero(m, m);
     Hreg_.setZero(m, m);
+    Hinv_.setZero(m, m);
     G_.setZero(m, n);
     HL_.setZero(m, n);
     g_.setZero(m);
@@ -124,12 +125,12 @@ void GNRiccatiSolver<N, M>::backwardStage(int k) {
         g_.noalias() += B.transpose() * Sb_;
 
         regularize(k);
-        L = G_;
-        llt_.solveInPlace(L);
-        L = -L;
-        lv = g_;
-        llt_.solveInPlace(lv);
-        lv = -lv;
+        // Hreg^-1 once (m right-hand sides), then products: Eigen's triangular solve is slow for
+        // the n columns of G at these sizes (a fifth of the stage's time with AVX-512).
+        Hinv_.setIdentity();
+        llt_.solveInPlace(Hinv_);
+        L.noalias() = -Hinv_ * G_;
+        lv.noalias() = -Hinv_ * g_;
 
         // S = Q + A'SA + L'HL + L'G + G'L. With L = -Hreg^-1 G the last three terms are
         // L'G + L'(H - Hreg)L, which is L'G alone when the regularisation left H unchanged. S is

@@ -63,7 +63,7 @@ private:
     StateMatrixT SA_;
     StateControlMatrixT SB_;
     StateVectorT Sb_;
-    ControlMatrixT H_, Hreg_;
+    ControlMatrixT H_, Hreg_, Hinv_;
     bool hessianShifted_ = false;  // Hreg_ != H_ at the current stage
     FeedbackMatrixT G_, HL_;
     ControlVectorT g_, Hl_;
