@@ -11,6 +11,11 @@ add_executable(ct_models_codegen generator/GenerateModelCode.cpp)
 target_link_libraries(ct_models_codegen PRIVATE ct_rbd)
 target_include_directories(ct_models_codegen PRIVATE include)
 ct_set_warnings(ct_models_codegen)
+# The generator runs once per build for under a second; at -O3 it took 110 s to compile, at -O1
+# 13 s (the code it writes is compiled with the library's own flags).
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_compile_options(ct_models_codegen PRIVATE -O1)
+endif()
 set(hyq_urdf ${CMAKE_CURRENT_SOURCE_DIR}/urdf/hyq.urdf)
 ct_generate_code(ct_models GENERATOR ct_models_codegen NAME ct_models_hyq_fd ARGS ${hyq_urdf} hyq_fd)
 ct_generate_code(ct_models GENERATOR ct_models_codegen NAME ct_models_hyq_aba ARGS ${hyq_urdf} aba)
