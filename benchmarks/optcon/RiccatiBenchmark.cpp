@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 #include <ct/optcon/lq/GNRiccatiSolver.h>
 
+#include <immintrin.h>
+
 #include <random>
 
 using namespace ct::optcon;
@@ -75,8 +77,48 @@ void BM_ReferenceGemm(benchmark::State& state) {
     state.counters["GFLOPs"] =
         benchmark::Counter(2.0 * n * n * n * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
+
+// The core's peak double-precision rate, measured: 16 independent AVX-512 FMA chains (enough to
+// hide the FMA latency), 16 flops each. Compiled for AVX-512 whatever the build's flags and run
+// only where the CPU has it, so that a portable build reports the peak it is not using.
+// noinline, and n laundered per call, so that the loop is not hoisted out of the timing loop.
+__attribute__((target("avx512f,fma"), noinline)) double fmaPeakKernel(long n) {
+    __m512d acc[16];
+    for (int i = 0; i < 16; ++i)
+        acc[i] = _mm512_set1_pd(1.0 + i * 1e-3);
+    const __m512d a = _mm512_set1_pd(0.999999), b = _mm512_set1_pd(1e-7);
+    for (long k = 0; k < n; ++k) {
+#pragma GCC unroll 16
+        for (int i = 0; i < 16; ++i)
+            acc[i] = _mm512_fmadd_pd(acc[i], a, b);
+    }
+    alignas(64) double lanes[8];
+    double sum = 0.0;
+    for (int i = 0; i < 16; ++i) {
+        _mm512_store_pd(lanes, acc[i]);
+        for (double v : lanes)
+            sum += v;
+    }
+    return sum;
+}
+
+void BM_ReferencePeak(benchmark::State& state) {
+    if (!__builtin_cpu_supports("avx512f")) {
+        state.SkipWithError("no AVX-512 on this CPU");
+        return;
+    }
+    const long n = 100000;
+    for (auto _ : state) {
+        long iterations = n;
+        benchmark::DoNotOptimize(iterations);
+        benchmark::DoNotOptimize(fmaPeakKernel(iterations));
+    }
+    state.counters["GFLOPs"] =
+        benchmark::Counter(16.0 * 16.0 * n * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
 }  // namespace
 
+BENCHMARK(BM_ReferencePeak)->Name("Reference/peak_fma_avx512");
 BENCHMARK(BM_ReferenceGemm)->Name("Reference/gemm")->Arg(36)->Arg(256);
 BENCHMARK(BM_RiccatiBackward<36, 12>)->Name("Riccati_n36_m12/fixed")->Arg(100);
 BENCHMARK(BM_RiccatiBackward<Eigen::Dynamic, Eigen::Dynamic>)
