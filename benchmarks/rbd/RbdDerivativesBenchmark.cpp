@@ -51,6 +51,12 @@ void hyqAD(benchmark::State& s) {
     ct::core::AutoDiffLinearizer<36, 12> lin(ct::models::HyQ::system<AD>());
     linearize(s, lin);
 }
+// Eigen AD with the derivative vector fixed at compile time (48 = 36 + 12 directions, no heap).
+void hyqADFixed(benchmark::State& s) {
+    using ADN = ct::core::ADScalarN<48>;
+    ct::core::AutoDiffLinearizer<36, 12, ADN> lin(ct::models::HyQ::system<ADN>());
+    linearize(s, lin);
+}
 void hyqNumDiff(benchmark::State& s) {
     ct::core::SystemLinearizer<36, 12> lin(ct::models::HyQ::system(), true);
     linearize(s, lin);
@@ -58,6 +64,7 @@ void hyqNumDiff(benchmark::State& s) {
 BENCHMARK(hyqAot)->Name("HyQ_linearization/ct_generated_aot");
 BENCHMARK(hyqJit)->Name("HyQ_linearization/ct_generated_jit");
 BENCHMARK(hyqAD)->Name("HyQ_linearization/ad");
+BENCHMARK(hyqADFixed)->Name("HyQ_linearization/ad_fixed_size");
 BENCHMARK(hyqNumDiff)->Name("HyQ_linearization/numdiff");
 
 // d(ABA)/d(inputs) in GeneratedDynamics' layout.
