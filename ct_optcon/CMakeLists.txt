@@ -3,6 +3,7 @@ find_package(LAPACK REQUIRED)
 ct_add_module(optcon
   src/Instantiations.cpp
   src/common/ConfigFile.cpp
+  src/lq/SmallMatrixKernels.cpp
   src/lqr/OrderedSchur.cpp
   src/mpc/MpcSettings.cpp
   src/mpc/MpcTimings.cpp

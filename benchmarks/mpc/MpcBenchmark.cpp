@@ -12,6 +12,8 @@
 // against the templated model on a 10x finer step for 2.5 s (500 cycles; a 0.3 m/s sideways push
 // at 0.5 s). The MPC's stages are explicit Euler (the default; rk4:1 for RK4). One benchmark
 // iteration is the whole closed loop; the counters are the medians over its cycles.
+// eigen_products:1 runs the Riccati pass on Eigen's products instead of the small-matrix kernels
+// (the baseline in the same run).
 #include <benchmark/benchmark.h>
 #include <ct/models/HyQClosedLoop.h>
 #include <ct/optcon/mpc/MPC.h>
@@ -81,6 +83,8 @@ void BM_HyQMpcClosedLoop(benchmark::State& state) {
     settings.nThreads = static_cast<int>(state.range(0));
     settings.pipelineBackwardPass = state.range(1) != 0;
     settings.integrator = state.range(2) != 0 ? ct::core::RK4 : ct::core::EULER;
+    if (state.range(3) != 0)
+        settings.riccatiProducts = RiccatiProducts::Eigen;
     const ct::models::HyQNmpc nmpc(settings);
     ct::models::HyQScenario scenario;
     scenario.duration = 2.5;
@@ -105,12 +109,14 @@ void BM_HyQMpcClosedLoop(benchmark::State& state) {
 
 BENCHMARK(BM_HyQMpcClosedLoop)
     ->Name("HyQ_MPC_K100/GNMS_RTI_closed_loop")
-    ->ArgNames({"threads", "pipelined", "rk4"})
-    ->Args({1, 0, 0})
-    ->Args({2, 0, 0})
-    ->Args({2, 1, 0})
-    ->Args({1, 0, 1})
-    ->Args({2, 1, 1})
+    ->ArgNames({"threads", "pipelined", "rk4", "eigen_products"})
+    ->Args({1, 0, 0, 1})
+    ->Args({1, 0, 0, 0})
+    ->Args({2, 0, 0, 0})
+    ->Args({2, 1, 0, 1})
+    ->Args({2, 1, 0, 0})
+    ->Args({1, 0, 1, 0})
+    ->Args({2, 1, 1, 0})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -1,6 +1,7 @@
 // The Riccati backward pass of GNRiccatiSolver: n = 36, m = 12 (the quadruped's sizes), time per
 // stage and achieved GFLOP/s (with Eigen's GEMM in the same build as the reference), and the time
-// against the horizon K (it must stay linear).
+// against the horizon K (it must stay linear). The default stage products are the small-matrix
+// kernels where the CPU has AVX-512; the *_eigen_products rows are Eigen's, in the same run.
 #include <benchmark/benchmark.h>
 #include <ct/optcon/lq/GNRiccatiSolver.h>
 
@@ -43,13 +44,14 @@ double flopsPerStage(double n, double m) {
     return 2.0 * (1.5 * n * n * n + 2.5 * n * n * m + 2 * n * m * m + m * m * m / 6.0);
 }
 
+// The backward pass of K stages at n x m, with the stage products chosen.
 template <int N, int M>
-void BM_RiccatiBackward(benchmark::State& state) {
-    const int K = static_cast<int>(state.range(0));
-    const int n = 36, m = 12;
+void runBackwardPass(benchmark::State& state, int K, int n, int m, RiccatiProducts products) {
     auto p = makeProblem<N, M>(K, n, m);
     GNRiccatiSolver<N, M> solver;
+    solver.setMatrixProducts(products);
     solver.setProblem(p);
+    state.SetLabel(solver.usesSmallMatrixKernels() ? "small-matrix kernels" : "Eigen products");
     for (auto _ : state) {
         solver.solve();
         benchmark::DoNotOptimize(solver.get_lv()[0].data());
@@ -62,6 +64,17 @@ void BM_RiccatiBackward(benchmark::State& state) {
                                                   benchmark::Counter::kIsIterationInvariantRate);
 }
 
+template <int N, int M, RiccatiProducts PRODUCTS = RiccatiProducts::Auto>
+void BM_RiccatiBackward(benchmark::State& state) {
+    runBackwardPass<N, M>(state, static_cast<int>(state.range(0)), 36, 12, PRODUCTS);
+}
+
+// The quadrotor's sizes (n = 12, m = 4, where Auto starts to take the kernels): both products.
+void BM_RiccatiQuadrotorSizes(benchmark::State& state) {
+    runBackwardPass<Eigen::Dynamic, Eigen::Dynamic>(
+        state, 100, 12, 4, state.range(0) != 0 ? RiccatiProducts::Eigen : RiccatiProducts::Auto);
+}
+
 // The same-run reference for the achieved rate: Eigen's dense product C = A B of n x n matrices
 // in the same build (36: the pass's own size; 256: large enough for Eigen's GEMM to approach
 // what this build can reach).
@@ -71,6 +84,26 @@ void BM_ReferenceGemm(benchmark::State& state) {
     Eigen::MatrixXd C(n, n);
     for (auto _ : state) {
         C.noalias() = A * B;
+        benchmark::DoNotOptimize(C.data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["GFLOPs"] =
+        benchmark::Counter(2.0 * n * n * n * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// The small-matrix kernels (smallkernels, what the backward pass uses where the CPU has AVX-512) on
+// the same product, C = A B of n x n matrices.
+void BM_ReferenceSmallGemm(benchmark::State& state) {
+    if (!ct::optcon::smallkernels::available()) {
+        state.SkipWithError("no AVX-512 on this CPU");
+        return;
+    }
+    const int n = static_cast<int>(state.range(0));
+    const Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n), B = Eigen::MatrixXd::Random(n, n);
+    Eigen::MatrixXd C(n, n);
+    for (auto _ : state) {
+        ct::optcon::smallkernels::multiply(n, n, n, A.data(), n, B.data(), n, C.data(), n, false,
+                                           false);
         benchmark::DoNotOptimize(C.data());
         benchmark::ClobberMemory();
     }
@@ -120,7 +153,19 @@ void BM_ReferencePeak(benchmark::State& state) {
 
 BENCHMARK(BM_ReferencePeak)->Name("Reference/peak_fma_avx512");
 BENCHMARK(BM_ReferenceGemm)->Name("Reference/gemm")->Arg(36)->Arg(256);
+BENCHMARK(BM_ReferenceSmallGemm)->Name("Reference/smallgemm")->Arg(36)->Arg(256);
 BENCHMARK(BM_RiccatiBackward<36, 12>)->Name("Riccati_n36_m12/fixed")->Arg(100);
+BENCHMARK(BM_RiccatiBackward<36, 12, RiccatiProducts::Eigen>)
+    ->Name("Riccati_n36_m12/fixed_eigen_products")
+    ->Arg(100);
+BENCHMARK(BM_RiccatiBackward<Eigen::Dynamic, Eigen::Dynamic, RiccatiProducts::Eigen>)
+    ->Name("Riccati_n36_m12/dynamic_eigen_products")
+    ->Arg(100);
+BENCHMARK(BM_RiccatiQuadrotorSizes)
+    ->Name("Riccati_n12_m4/dynamic_K100")
+    ->ArgName("eigen_products")
+    ->Arg(0)
+    ->Arg(1);
 BENCHMARK(BM_RiccatiBackward<Eigen::Dynamic, Eigen::Dynamic>)
     ->Name("Riccati_n36_m12/dynamic")
     ->Arg(10)

@@ -218,7 +218,13 @@ std::unique_ptr<HyQNmpc::Mpc> HyQNmpc::makeMpc(const Eigen::VectorXd& x0) const 
 
 std::unique_ptr<HyQNmpc::Mpc> HyQNmpc::makeMpc(const Eigen::VectorXd& x0,
                                                const std::shared_ptr<Cost>& cost) const {
-    return std::make_unique<Mpc>(problem(x0, cost), solverSettings(), mpcSettings());
+    auto mpc = std::make_unique<Mpc>(problem(x0, cost), solverSettings(), mpcSettings());
+    if (settings_.riccatiProducts != optcon::RiccatiProducts::Auto) {
+        auto riccati = std::make_shared<optcon::GNRiccatiSolver<Dyn, Dyn>>();
+        riccati->setMatrixProducts(settings_.riccatiProducts);
+        mpc->getSolver().setLQSolver(riccati);
+    }
+    return mpc;
 }
 
 HyQNmpc::Policy HyQNmpc::standingGuess() const {

@@ -3,6 +3,7 @@ set(OPTCON_TESTS
   costfunction/CostFunctionLoaderTest
   lqr/RiccatiEquationsTest
   lq/GNRiccatiSolverTest
+  lq/SmallMatrixKernelsTest
   nloc/NLOptConSolverTest
   nloc/LQConvergenceTest
   nloc/NLOptConSettingsTest

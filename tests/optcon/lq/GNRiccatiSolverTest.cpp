@@ -109,61 +109,141 @@ TEST(GNRiccatiSolver, RegularisesIndefiniteHessiansOrReportsThem) {
 namespace {
 // The textbook recursion with every term written out: H = R + B'SB, G = P + B'SA, L = -Hr^-1 G,
 // S = Q + A'SA + L'HL + L'G + G'L, with Hr the regularised H (shift or eigenvalue floor).
-void expectTextbookRecursion(const LQOCProblem<5, 2>& p, const RiccatiRegularization& reg,
-                             const GNRiccatiSolver<5, 2>& solver) {
-    const int K = p.getNumberOfStages();
-    Eigen::Matrix<double, 5, 5> S = p.Q_[K];
-    Eigen::Matrix<double, 5, 1> sv = p.qv_[K];
+template <int N, int M>
+void expectTextbookRecursion(const LQOCProblem<N, M>& p, const RiccatiRegularization& reg,
+                             const GNRiccatiSolver<N, M>& solver) {
+    using Mat = Eigen::MatrixXd;
+    using Vec = Eigen::VectorXd;
+    const int K = p.getNumberOfStages(), m = p.controlDim();
+    Mat S = p.Q_[K];
+    Vec sv = p.qv_[K];
     for (int k = K - 1; k >= 0; --k) {
-        const auto& A = p.A_[k];
-        const auto& B = p.B_[k];
-        const Eigen::Matrix<double, 5, 1> Sb = sv + S * p.b_[k];
-        const Eigen::Matrix2d H = p.R_[k] + B.transpose() * S * B;
-        const Eigen::Matrix<double, 2, 5> G = p.P_[k] + B.transpose() * S * A;
-        const Eigen::Vector2d g = p.rv_[k] + B.transpose() * Sb;
-        Eigen::Matrix2d Hr = H + reg.epsilon * Eigen::Matrix2d::Identity();
+        const Mat A = p.A_[k], B = p.B_[k];
+        const Vec Sb = sv + S * p.b_[k];
+        const Mat H = p.R_[k] + B.transpose() * S * B;
+        const Mat G = p.P_[k] + B.transpose() * S * A;
+        const Vec g = p.rv_[k] + B.transpose() * Sb;
+        Mat Hr = H + reg.epsilon * Mat::Identity(m, m);
         if (!reg.fixedHessianCorrection) {
-            Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(H);
+            Eigen::SelfAdjointEigenSolver<Mat> eig(H);
             Hr = eig.eigenvectors() * eig.eigenvalues().cwiseMax(reg.epsilon).asDiagonal() *
                  eig.eigenvectors().transpose();
         }
-        const Eigen::Matrix<double, 2, 5> L = -Hr.inverse() * G;
-        const Eigen::Vector2d lv = -Hr.inverse() * g;
+        const Mat L = -Hr.inverse() * G;
+        const Vec lv = -Hr.inverse() * g;
         S = p.Q_[k] + A.transpose() * S * A + L.transpose() * H * L + L.transpose() * G +
             G.transpose() * L;
         sv = p.qv_[k] + A.transpose() * Sb + G.transpose() * lv + L.transpose() * (g + H * lv);
-        const auto& Sk = solver.getCostToGoHessians()[k];
+        const Mat Sk = solver.getCostToGoHessians()[k];
         EXPECT_LT((Sk - S).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + S.cwiseAbs().maxCoeff())) << k;
         EXPECT_EQ((Sk - Sk.transpose()).cwiseAbs().maxCoeff(), 0.0) << k;  // exactly symmetric
-        EXPECT_LT((solver.getFeedback()[k] - L).cwiseAbs().maxCoeff(),
+        EXPECT_LT((Mat(solver.getFeedback()[k]) - L).cwiseAbs().maxCoeff(),
                   1e-9 * (1.0 + L.cwiseAbs().maxCoeff()))
             << k;
-        EXPECT_LT((solver.getCostToGoGradients()[k] - sv).cwiseAbs().maxCoeff(),
+        EXPECT_LT((Vec(solver.get_lv()[k]) - lv).cwiseAbs().maxCoeff(),
+                  1e-9 * (1.0 + lv.cwiseAbs().maxCoeff()))
+            << k;
+        EXPECT_LT((Vec(solver.getCostToGoGradients()[k]) - sv).cwiseAbs().maxCoeff(),
                   1e-9 * (1.0 + sv.cwiseAbs().maxCoeff()))
             << k;
     }
 }
-}  // namespace
 
-TEST(GNRiccatiSolver, RegularisedBranchesFollowTheTextbookRecursion) {
+// The three regularisation cases: none, a fixed shift (L'HL no longer cancels against L'G), and an
+// eigenvalue floor on a problem with a direction of negative curvature for it to lift.
+template <int N, int M>
+void expectRegularisedBranchesFollowTheRecursion(int n, int m, RiccatiProducts products) {
     RiccatiRegularization none, shift, floor;
-    shift.epsilon = 0.7;  // H + 0.7 I: L'HL no longer cancels against L'G
+    shift.epsilon = 0.7;
     floor.fixedHessianCorrection = false;
     floor.epsilon = 0.5;
-    auto definite = randomProblem<5, 2>(10, 5, 2, 11u);
-    auto indefinite = randomProblem<5, 2>(3, 5, 2, 11u);
-    for (auto& R : indefinite->R_)
-        R(1, 1) -= 3.0;  // a direction of negative curvature for the floor to lift
-    const std::pair<std::shared_ptr<LQOCProblem<5, 2>>, RiccatiRegularization> cases[] = {
+    auto definite = randomProblem<N, M>(10, n, m, 11u);
+    auto indefinite = randomProblem<N, M>(3, n, m, 11u);
+    {
+        // H = R + B'Q_K B at the last stage gets the diagonal entry -1: indefinite there.
+        auto& R = indefinite->R_[2];
+        const auto& B = indefinite->B_[2];
+        R(1, 1) -= (R + B.transpose() * indefinite->Q_[3] * B)(1, 1) + 1.0;
+    }
+    const std::pair<std::shared_ptr<LQOCProblem<N, M>>, RiccatiRegularization> cases[] = {
         {definite, none}, {definite, shift}, {indefinite, floor}};
     for (const auto& [problem, reg] : cases) {
-        GNRiccatiSolver<5, 2> solver(reg);
+        GNRiccatiSolver<N, M> solver(reg);
+        solver.setMatrixProducts(products);
         solver.setProblem(problem);
+        EXPECT_EQ(solver.usesSmallMatrixKernels(), products == RiccatiProducts::SmallMatrixKernels);
         solver.solve();
         expectTextbookRecursion(*problem, reg, solver);
         if (!reg.fixedHessianCorrection) {
             EXPECT_LT(solver.getSmallestEigenvalue(), 0.0);  // the floor had work to do
         }
+    }
+}
+}  // namespace
+
+TEST(GNRiccatiSolver, RegularisedBranchesFollowTheTextbookRecursion) {
+    expectRegularisedBranchesFollowTheRecursion<5, 2>(5, 2, RiccatiProducts::Eigen);
+    expectRegularisedBranchesFollowTheRecursion<Eigen::Dynamic, Eigen::Dynamic>(
+        13, 5, RiccatiProducts::Eigen);
+}
+
+// The AVX-512 small-matrix kernels (where the CPU has them): the same recursion at the quadruped's
+// sizes (n = 36, m = 12: full 8-row panels plus a masked tail), at sizes that are not multiples of
+// 8, and above 40 rows (more than one row panel).
+TEST(GNRiccatiSolver, SmallMatrixKernelsFollowTheTextbookRecursion) {
+    if (!smallkernels::available())
+        GTEST_SKIP() << "no AVX-512 on this CPU";
+    expectRegularisedBranchesFollowTheRecursion<5, 2>(5, 2, RiccatiProducts::SmallMatrixKernels);
+    expectRegularisedBranchesFollowTheRecursion<36, 12>(36, 12,
+                                                        RiccatiProducts::SmallMatrixKernels);
+    for (const auto& [n, m] : {std::pair<int, int>{13, 5}, {45, 9}})
+        expectRegularisedBranchesFollowTheRecursion<Eigen::Dynamic, Eigen::Dynamic>(
+            n, m, RiccatiProducts::SmallMatrixKernels);
+}
+
+TEST(GNRiccatiSolver, SmallMatrixKernelsEqualEigenAndDenseKKT) {
+    if (!smallkernels::available())
+        GTEST_SKIP() << "no AVX-512 on this CPU";
+    auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(6, 14, 3, 5u);
+    GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> kernels, eigen;
+    kernels.setProblem(p);  // Auto: kernels from n = 12 on
+    eigen.setMatrixProducts(RiccatiProducts::Eigen);
+    eigen.setProblem(p);
+    EXPECT_TRUE(kernels.usesSmallMatrixKernels());
+    EXPECT_FALSE(eigen.usesSmallMatrixKernels());
+    for (auto* solver : {&kernels, &eigen}) {
+        solver->solve();
+        solver->computeStatesAndControls();
+        EXPECT_LT(maxDifferenceToKKT(*solver, *p), 1e-9);
+    }
+    for (int k = 0; k <= 6; ++k) {
+        const auto& Sk = kernels.getCostToGoHessians()[k];
+        EXPECT_LT((Sk - eigen.getCostToGoHessians()[k]).cwiseAbs().maxCoeff(),
+                  1e-12 * (1.0 + Sk.cwiseAbs().maxCoeff()))
+            << k;
+    }
+    EXPECT_NEAR(kernels.getPredictedCostChange(), eigen.getPredictedCostChange(),
+                1e-10 * std::abs(eigen.getPredictedCostChange()));
+    // Switching after setProblem takes effect at once.
+    kernels.setMatrixProducts(RiccatiProducts::Eigen);
+    EXPECT_FALSE(kernels.usesSmallMatrixKernels());
+}
+
+TEST(GNRiccatiSolver, SmallMatrixKernelsReportIndefiniteHessians) {
+    if (!smallkernels::available())
+        GTEST_SKIP() << "no AVX-512 on this CPU";
+    auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(4, 12, 4, 9u);
+    p->R_[2](3, 3) = -1e3;  // indefinite at stage 2 only
+    GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> solver;
+    solver.setProblem(p);
+    ASSERT_TRUE(solver.usesSmallMatrixKernels());
+    try {
+        solver.solve();
+        FAIL() << "expected a ct::Error";
+    } catch (const ct::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("at stage 2 is not positive definite"),
+                  std::string::npos)
+            << e.what();
     }
 }
 

@@ -38,6 +38,9 @@ struct HyQNmpcSettings {
     bool pipelineBackwardPass = true;
     //! Backtrack the real-time iteration's step on the merit function (one more rollout per try).
     bool lineSearch = false;
+    //! The Riccati pass's stage products (GNRiccatiSolver::setMatrixProducts); Auto takes the
+    //! AVX-512 small-matrix kernels where the CPU has them.
+    optcon::RiccatiProducts riccatiProducts = optcon::RiccatiProducts::Auto;
 
     //! Throws a ct::Error naming the first bad value.
     void validate() const;

@@ -22,7 +22,15 @@ void GNRiccatiSolver<N, M>::allocateWorkspace() {
     Sb_.setZero(n);
     H_.setZero(m, m);
     Hreg_.setZero(m, m);
-    Hinv_.setZero(m, m);
+    negHinv_.setZero(m, m);
+    At_.setZero(n, n);
+    Bt_.setZero(m, n);
+    Lt_.setZero(n, m);
+    w_.setZero(m);
+    inverseWork_.assign(static_cast<std::size_t>(smallkernels::invertWorkSize(m)), 0.0);
+    useSmallKernels_ = products_ == RiccatiProducts::SmallMatrixKernels ||
+                       (products_ == RiccatiProducts::Auto && smallkernels::available() &&
+                        n >= kSmallKernelsMinStateDim);
     G_.setZero(m, n);
     HL_.setZero(m, n);
     g_.setZero(m);
@@ -34,7 +42,18 @@ void GNRiccatiSolver<N, M>::allocateWorkspace() {
 }
 
 template <int N, int M>
-void GNRiccatiSolver<N, M>::regularize(int k) {
+void GNRiccatiSolver<N, M>::setMatrixProducts(RiccatiProducts products) {
+    if (products == RiccatiProducts::SmallMatrixKernels && !smallkernels::available())
+        throw ct::Error(
+            "GNRiccatiSolver::setMatrixProducts: the small-matrix kernels need AVX-512, which this "
+            "CPU does not have (use Auto or Eigen)");
+    products_ = products;
+    if (this->problem_)
+        allocateWorkspace();
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::regularize() {
     const Eigen::Index m = H_.rows();
     if (this->regularization_.fixedHessianCorrection) {
         Hreg_ = H_;
@@ -58,14 +77,15 @@ void GNRiccatiSolver<N, M>::regularize(int k) {
             Hreg_.noalias() += l * V.col(i) * V.col(i).transpose();
         }
     }
-    llt_.compute(Hreg_);
-    if (llt_.info() != Eigen::Success) {
-        std::ostringstream os;
-        os << "GNRiccatiSolver: the control Hessian R + B'SB at stage " << k
-           << " is not positive definite; raise the regularisation epsilon (now "
-           << this->regularization_.epsilon << ") or make R positive definite";
-        throw ct::Error(os.str());
-    }
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::throwNotPositiveDefinite(int k) const {
+    std::ostringstream os;
+    os << "GNRiccatiSolver: the control Hessian R + B'SB at stage " << k
+       << " is not positive definite; raise the regularisation epsilon (now "
+       << this->regularization_.epsilon << ") or make R positive definite";
+    throw ct::Error(os.str());
 }
 
 template <int N, int M>
@@ -104,69 +124,144 @@ void GNRiccatiSolver<N, M>::backwardStage(int k) {
     if (!this->problem_ || k < 0 || k >= this->problem_->getNumberOfStages())
         throw ct::Error("GNRiccatiSolver::backwardStage: stage " + std::to_string(k) +
                         " is not a stage of the problem (call setProblem and beginBackwardPass)");
+    if (useSmallKernels_)
+        stageWithSmallKernels(k);
+    else
+        stageWithEigen(k);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::mirrorLowerTriangle(StateMatrixT& S) {
+    for (Eigen::Index c = 1; c < S.cols(); ++c)
+        for (Eigen::Index r = 0; r < c; ++r)
+            S(r, c) = S(c, r);
+}
+
+template <int N, int M>
+const typename GNRiccatiSolver<N, M>::FeedbackMatrixT& GNRiccatiSolver<N, M>::feedbackCostTerm(
+    const FeedbackMatrixT& L) {
+    if (!hessianShifted_)
+        return G_;
+    HL_ = G_;
+    HL_.noalias() += H_ * L;
+    HL_.noalias() -= Hreg_ * L;
+    return HL_;
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::stageWithEigen(int k) {
     const auto& p = *this->problem_;
-    {
-        const std::size_t i = static_cast<std::size_t>(k);
-        const auto& A = p.A_[i];
-        const auto& B = p.B_[i];
-        const auto& Snext = S_[i + 1];
-        auto& L = this->L_[i];
-        auto& lv = this->lv_[i];
+    const std::size_t i = static_cast<std::size_t>(k);
+    const auto& A = p.A_[i];
+    const auto& B = p.B_[i];
+    const auto& Snext = S_[i + 1];
+    auto& L = this->L_[i];
+    auto& lv = this->lv_[i];
 
-        SA_.noalias() = Snext * A;
-        SB_.noalias() = Snext * B;
-        Sb_ = sv_[i + 1];
-        Sb_.noalias() += Snext * p.b_[i];
-        H_ = p.R_[i];
-        H_.noalias() += B.transpose() * SB_;
-        G_ = p.P_[i];
-        G_.noalias() += B.transpose() * SA_;
-        g_ = p.rv_[i];
-        g_.noalias() += B.transpose() * Sb_;
+    SA_.noalias() = Snext * A;
+    SB_.noalias() = Snext * B;
+    Sb_ = sv_[i + 1];
+    Sb_.noalias() += Snext * p.b_[i];
+    H_ = p.R_[i];
+    H_.noalias() += B.transpose() * SB_;
+    G_ = p.P_[i];
+    G_.noalias() += B.transpose() * SA_;
+    g_ = p.rv_[i];
+    g_.noalias() += B.transpose() * Sb_;
 
-        regularize(k);
-        // Hreg^-1 once (m right-hand sides), then products: Eigen's triangular solve is slow for
-        // the n columns of G at these sizes (a fifth of the stage's time with AVX-512).
-        Hinv_.setIdentity();
-        llt_.solveInPlace(Hinv_);
-        L.noalias() = -Hinv_ * G_;
-        lv.noalias() = -Hinv_ * g_;
+    regularize();
+    llt_.compute(Hreg_);
+    if (llt_.info() != Eigen::Success)
+        throwNotPositiveDefinite(k);
+    // -Hreg^-1 once (m right-hand sides), then products: Eigen's triangular solve is slow for the
+    // n columns of G at these sizes (a fifth of the stage's time with AVX-512).
+    negHinv_.setIdentity();
+    llt_.solveInPlace(negHinv_);
+    negHinv_ = -negHinv_;
+    L.noalias() = negHinv_ * G_;
+    lv.noalias() = negHinv_ * g_;
 
-        // S = Q + A'SA + L'HL + L'G + G'L. With L = -Hreg^-1 G the last three terms are
-        // L'G + L'(H - Hreg)L, which is L'G alone when the regularisation left H unchanged. S is
-        // symmetric: the lower triangle is mirrored into the upper one (without AVX-512 only the
-        // lower triangle is computed).
-        auto& S = S_[i];
-        S = p.Q_[i];
-        if (hessianShifted_) {
-            HL_ = G_;
-            HL_.noalias() += H_ * L;
-            HL_.noalias() -= Hreg_ * L;
-        }
-        const FeedbackMatrixT& LG = hessianShifted_ ? HL_ : G_;
+    // S = Q + A'SA + L'HL + L'G + G'L. With L = -Hreg^-1 G the last three terms are
+    // L'G + L'(H - Hreg)L, which is L'G alone when the regularisation left H unchanged. S is
+    // symmetric: the lower triangle is mirrored into the upper one (without AVX-512 only the lower
+    // triangle is computed).
+    auto& S = S_[i];
+    S = p.Q_[i];
+    const FeedbackMatrixT& LG = feedbackCostTerm(L);
 #if defined(__AVX512F__)
-        // Eigen's triangular products lag its full GEMM with AVX-512: at n = 36, m = 12 the full
-        // products take 10-12 us per stage against 14 us (SSE2: 29-34 us against 19-22 us).
-        S.noalias() += A.transpose() * SA_;
-        S.noalias() += L.transpose() * LG;
+    // Eigen's triangular products lag its full GEMM with AVX-512: at n = 36, m = 12 the full
+    // products take 10-12 us per stage against 14 us (SSE2: 29-34 us against 19-22 us).
+    S.noalias() += A.transpose() * SA_;
+    S.noalias() += L.transpose() * LG;
 #else
-        S.template triangularView<Eigen::Lower>() += A.transpose() * SA_;
-        S.template triangularView<Eigen::Lower>() += L.transpose() * LG;
+    S.template triangularView<Eigen::Lower>() += A.transpose() * SA_;
+    S.template triangularView<Eigen::Lower>() += L.transpose() * LG;
 #endif
-        for (Eigen::Index c = 1; c < S.cols(); ++c)
-            for (Eigen::Index r = 0; r < c; ++r)
-                S(r, c) = S(c, r);
+    mirrorLowerTriangle(S);
 
-        Hl_.noalias() = H_ * lv;
-        auto& s = sv_[i];
-        s = p.qv_[i];
-        s.noalias() += A.transpose() * Sb_;
-        s.noalias() += G_.transpose() * lv;
-        g_ += Hl_;
-        s.noalias() += L.transpose() * g_;
-        // g_ now holds g + H lv: the model change is lv'(g + H lv / 2).
-        predictedChange_ += lv.dot(g_) - 0.5 * lv.dot(Hl_);
+    Hl_.noalias() = H_ * lv;
+    auto& s = sv_[i];
+    s = p.qv_[i];
+    s.noalias() += A.transpose() * Sb_;
+    s.noalias() += G_.transpose() * lv;
+    g_ += Hl_;
+    s.noalias() += L.transpose() * g_;
+    // g_ now holds g + H lv: the model change is lv'(g + H lv / 2).
+    predictedChange_ += lv.dot(g_) - 0.5 * lv.dot(Hl_);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
+    // The same recursion as stageWithEigen. The kernels multiply column-major operands as they
+    // are (X Y), so A', B' and L' are copied once per stage (O(n^2) against the O(n^3) products),
+    // and matrix-vector products are products with one column.
+    namespace sk = smallkernels;
+    const auto& p = *this->problem_;
+    const std::size_t i = static_cast<std::size_t>(k);
+    const auto& A = p.A_[i];
+    const auto& B = p.B_[i];
+    const auto& Snext = S_[i + 1];
+    auto& L = this->L_[i];
+    auto& lv = this->lv_[i];
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
+
+    sk::multiply(n, n, n, Snext.data(), n, A.data(), n, SA_.data(), n, false, false);
+    sk::multiply(n, m, n, Snext.data(), n, B.data(), n, SB_.data(), n, false, false);
+    sk::multiplyAdd(n, 1, n, Snext.data(), n, p.b_[i].data(), n, sv_[i + 1].data(), n, Sb_.data(),
+                    n, false);
+    sk::transpose(n, m, B.data(), n, Bt_.data(), m);
+    sk::multiplyAdd(m, m, n, Bt_.data(), m, SB_.data(), n, p.R_[i].data(), m, H_.data(), m, false);
+    sk::multiplyAdd(m, n, n, Bt_.data(), m, SA_.data(), n, p.P_[i].data(), m, G_.data(), m, false);
+    sk::multiplyAdd(m, 1, n, Bt_.data(), m, Sb_.data(), n, p.rv_[i].data(), m, g_.data(), m, false);
+
+    regularize();
+    if (!sk::invertPositiveDefinite(m, Hreg_.data(), m, -1.0, negHinv_.data(), m,
+                                    inverseWork_.data()))
+        throwNotPositiveDefinite(k);
+    sk::multiply(m, n, m, negHinv_.data(), m, G_.data(), m, L.data(), m, false, false);
+    sk::multiply(m, 1, m, negHinv_.data(), m, g_.data(), m, lv.data(), m, false, false);
+
+    // S = Q + A'SA + L'(G + (H - Hreg) L), lower triangle, then mirrored (see stageWithEigen).
+    auto& S = S_[i];
+    sk::transpose(n, n, A.data(), n, At_.data(), n);
+    sk::transpose(m, n, L.data(), m, Lt_.data(), n);
+    const double* LG = feedbackCostTerm(L).data();
+    sk::multiplyAdd(n, n, n, At_.data(), n, SA_.data(), n, p.Q_[i].data(), n, S.data(), n, true);
+    sk::multiply(n, n, m, Lt_.data(), n, LG, m, S.data(), n, true, true);
+    sk::mirrorLowerTriangle(n, S.data(), n);
+
+    // s = q + A'(s + Sb) + G'lv + L'(g + H lv) = q + A'(s + Sb) + L'(g + (H - Hreg) lv), as
+    // G = -Hreg L.
+    sk::multiply(m, 1, m, H_.data(), m, lv.data(), m, Hl_.data(), m, false, false);
+    w_ = g_;
+    if (hessianShifted_) {
+        w_ += Hl_;
+        w_.noalias() -= Hreg_ * lv;
     }
+    auto& s = sv_[i];
+    sk::multiplyAdd(n, 1, n, At_.data(), n, Sb_.data(), n, p.qv_[i].data(), n, s.data(), n, false);
+    sk::multiply(n, 1, m, Lt_.data(), n, w_.data(), m, s.data(), n, true, false);
+    predictedChange_ += lv.dot(g_) + 0.5 * lv.dot(Hl_);
 }
 
 template <int N, int M>

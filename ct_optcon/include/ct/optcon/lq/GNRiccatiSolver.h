@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "LQOCSolver.h"
+#include "SmallMatrixKernels.h"
 
 namespace ct {
 namespace optcon {
@@ -18,6 +19,10 @@ namespace optcon {
  * computeStatesAndControls() allocate nothing. Constrained problems are rejected.
  * Usage: `GNRiccatiSolver<2, 1> s; s.setProblem(lq); s.solve(); s.computeStatesAndControls();`
  */
+//! How GNRiccatiSolver forms its stage products: Auto takes the AVX-512 small-matrix kernels
+//! (smallkernels) where the CPU has them and n >= 12, Eigen's products otherwise.
+enum class RiccatiProducts { Auto, Eigen, SmallMatrixKernels };
+
 template <int STATE_DIM, int CONTROL_DIM>
 class GNRiccatiSolver : public LQOCSolver<STATE_DIM, CONTROL_DIM> {
 public:
@@ -30,6 +35,14 @@ public:
     using StateControlMatrixT = Eigen::Matrix<double, STATE_DIM, CONTROL_DIM>;
 
     explicit GNRiccatiSolver(const RiccatiRegularization& settings = RiccatiRegularization());
+
+    /**
+     * Chooses the stage products (Auto by default). Both give the same solution to rounding;
+     * SmallMatrixKernels throws on a CPU without AVX-512.
+     */
+    void setMatrixProducts(RiccatiProducts products);
+    //! True when the backward pass of the current problem runs on the small-matrix kernels.
+    bool usesSmallMatrixKernels() const { return useSmallKernels_; }
 
     void solve() override;
     /**
@@ -55,7 +68,18 @@ protected:
     void allocateWorkspace() override;
 
 private:
-    void regularize(int k);
+    void regularize();  // Hreg_ from H_
+    [[noreturn]] void throwNotPositiveDefinite(int k) const;
+    //! G + (H - Hreg) L, the factor of L' in S (G itself when H was not shifted).
+    const FeedbackMatrixT& feedbackCostTerm(const FeedbackMatrixT& L);
+    void stageWithEigen(int k);
+    void stageWithSmallKernels(int k);
+    static void mirrorLowerTriangle(StateMatrixT& S);
+
+    // Below this state dimension Eigen's (fixed-size, unrolled) products are as fast.
+    static constexpr int kSmallKernelsMinStateDim = 12;
+    RiccatiProducts products_ = RiccatiProducts::Auto;
+    bool useSmallKernels_ = false;
 
     std::vector<StateMatrixT> S_;
     std::vector<StateVectorT> sv_;
@@ -63,7 +87,12 @@ private:
     StateMatrixT SA_;
     StateControlMatrixT SB_;
     StateVectorT Sb_;
-    ControlMatrixT H_, Hreg_, Hinv_;
+    ControlMatrixT H_, Hreg_, negHinv_;  // negHinv_ = -Hreg^-1
+    StateMatrixT At_;                    // A', B', L' for the small-matrix kernels
+    FeedbackMatrixT Bt_;
+    StateControlMatrixT Lt_;
+    ControlVectorT w_;
+    std::vector<double> inverseWork_;
     bool hessianShifted_ = false;  // Hreg_ != H_ at the current stage
     FeedbackMatrixT G_, HL_;
     ControlVectorT g_, Hl_;
