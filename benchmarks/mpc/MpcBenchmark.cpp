@@ -5,7 +5,8 @@
 // of the solver iteration into rollout, linearisation, LQ solve and line search. The second
 // argument: 1 = the backward pass pipelined behind the linearisation (the default), 0 = after it
 // (the baseline; the same numbers, see MultiThreadTest). With the pipeline the phases overlap: the
-// linearisation time runs to its last stage, the LQ time is the rest of the backward pass.
+// linearisation time runs to its last stage, the LQ time is the rest of the backward pass. The
+// third: 1 = the Riccati pass on Eigen's products instead of the small-matrix kernels.
 //
 // HyQ: whole-body NMPC of the quadruped (36 states, 12 torques, soft contacts), K = 100 stages of
 // 5 ms (0.5 s), one GNMS iteration per cycle on AOT-generated dynamics and Jacobians, closed
@@ -32,6 +33,11 @@ void BM_QuadrotorMpcCycle(benchmark::State& state) {
     s.nThreads = threads;
     s.pipelineBackwardPass = state.range(1) != 0;
     MPC<NLOptConSolver<12, 4>> mpc(ct_test::quadrotorProblem(K * dt, "ct_bench_mpc_quadrotor"), s);
+    if (state.range(2) != 0) {
+        auto riccati = std::make_shared<GNRiccatiSolver<12, 4>>();
+        riccati->setMatrixProducts(RiccatiProducts::Eigen);
+        mpc.getSolver().setLQSolver(riccati);
+    }
     mpc.setInitialGuess(ct_test::hoverGuess(K, dt));
     ct_test::QuadrotorSystem<double> plant;
     Eigen::Matrix<double, 12, 1> x = Eigen::Matrix<double, 12, 1>::Zero();
@@ -70,10 +76,13 @@ void BM_QuadrotorMpcCycle(benchmark::State& state) {
 
 BENCHMARK(BM_QuadrotorMpcCycle)
     ->Name("Quadrotor_MPC_K100/GNMS_RTI")
-    ->ArgNames({"threads", "pipelined"})
-    ->Args({1, 0})
-    ->Args({2, 0})
-    ->Args({2, 1})
+    ->ArgNames({"threads", "pipelined", "eigen_products"})
+    ->Args({1, 0, 1})
+    ->Args({1, 0, 0})
+    ->Args({2, 0, 1})
+    ->Args({2, 0, 0})
+    ->Args({2, 1, 1})
+    ->Args({2, 1, 0})
     ->Iterations(500)
     ->Unit(benchmark::kMicrosecond);
 

@@ -111,6 +111,12 @@ __attribute__((target("avx512f,fma"))) void microKernel(int depth, const double*
         for (int v = 0; v + 1 < NV; ++v)
             xv[v] = _mm512_loadu_pd(x + 8 * v);
         xv[NV - 1] = _mm512_maskz_loadu_pd(last, x + 8 * (NV - 1));
+        // Keep the column in registers: with -march=native GCC folds the loads into the NC FMAs
+        // that use them, which loads each vector NC times and halves the rate (load-bound, with
+        // half the columns crossing cache lines at n = 36).
+#pragma GCC unroll 16
+        for (int v = 0; v < NV; ++v)
+            __asm__("" : "+v"(xv[v]));
 #pragma GCC unroll 16
         for (int j = 0; j < NC; ++j) {
             const __m512d y = _mm512_set1_pd(Y[p + j * ldy]);
