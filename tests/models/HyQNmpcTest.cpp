@@ -67,6 +67,22 @@ TEST(HyQNmpc, SquatKeepsTheFeetWhereTheyStand) {
         EXPECT_LT((a[i] - b[i]).norm(), 2e-3) << "foot " << i;  // the springs' compression shifts
 }
 
+TEST(HyQNmpc, RiccatiProductsSettingReachesTheSolver) {
+    for (auto products : {ct::optcon::RiccatiProducts::Auto, ct::optcon::RiccatiProducts::Eigen}) {
+        HyQNmpcSettings settings;
+        settings.riccatiProducts = products;
+        const HyQNmpc nmpc(settings);
+        const auto mpc = nmpc.makeMpc(nmpc.equilibrium().x);
+        const auto* riccati =
+            dynamic_cast<const ct::optcon::GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>*>(
+                mpc->getSolver().getLQSolver().get());
+        ASSERT_NE(riccati, nullptr);
+        EXPECT_EQ(
+            riccati->usesSmallMatrixKernels(),
+            products == ct::optcon::RiccatiProducts::Auto && ct::optcon::smallkernels::available());
+    }
+}
+
 TEST(HyQNmpc, StandsThroughASidewaysPush) {
     for (auto integrator : {ct::core::EULER, ct::core::RK4}) {  // the MPC's stage model
         HyQNmpcSettings settings;

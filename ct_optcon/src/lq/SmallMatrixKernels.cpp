@@ -12,10 +12,10 @@
 #include <utility>
 
 #if defined(__x86_64__) && defined(__GNUC__)
-#define CT_SMALLGEMM_AVX512 1
+#define CT_SMALLKERNELS_AVX512 1
 #include <immintrin.h>
 #else
-#define CT_SMALLGEMM_AVX512 0
+#define CT_SMALLKERNELS_AVX512 0
 #endif
 
 namespace ct {
@@ -79,7 +79,7 @@ inline __attribute__((always_inline)) bool invertPositiveDefiniteImpl(int m, con
 }
 }  // namespace
 
-#if CT_SMALLGEMM_AVX512
+#if CT_SMALLKERNELS_AVX512
 namespace {
 
 // C(0:8NV, 0:NC) = Z + X(0:8NV, :) Y(:, 0:NC) (Z = 0 if null; it may be C itself): NV x NC
@@ -318,7 +318,7 @@ int invertWorkSize(int m) {
 
 bool invertPositiveDefinite(int m, const double* H, int ldh, double scale, double* Inv, int ldi,
                             double* work) {
-#if CT_SMALLGEMM_AVX512
+#if CT_SMALLKERNELS_AVX512
     if (cpuHasAvx512())
         return invertPositiveDefiniteAvx512(m, H, ldh, scale, Inv, ldi, work);
 #endif

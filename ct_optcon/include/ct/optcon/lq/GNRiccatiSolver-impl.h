@@ -131,13 +131,6 @@ void GNRiccatiSolver<N, M>::backwardStage(int k) {
 }
 
 template <int N, int M>
-void GNRiccatiSolver<N, M>::mirrorLowerTriangle(StateMatrixT& S) {
-    for (Eigen::Index c = 1; c < S.cols(); ++c)
-        for (Eigen::Index r = 0; r < c; ++r)
-            S(r, c) = S(c, r);
-}
-
-template <int N, int M>
 const typename GNRiccatiSolver<N, M>::FeedbackMatrixT& GNRiccatiSolver<N, M>::feedbackCostTerm(
     const FeedbackMatrixT& L) {
     if (!hessianShifted_)
@@ -197,7 +190,9 @@ void GNRiccatiSolver<N, M>::stageWithEigen(int k) {
     S.template triangularView<Eigen::Lower>() += A.transpose() * SA_;
     S.template triangularView<Eigen::Lower>() += L.transpose() * LG;
 #endif
-    mirrorLowerTriangle(S);
+    // (It has a scalar form for CPUs without AVX-512.)
+    smallkernels::mirrorLowerTriangle(static_cast<int>(S.rows()), S.data(),
+                                      static_cast<int>(S.rows()));
 
     Hl_.noalias() = H_ * lv;
     auto& s = sv_[i];

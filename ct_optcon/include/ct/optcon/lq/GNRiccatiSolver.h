@@ -74,7 +74,6 @@ private:
     const FeedbackMatrixT& feedbackCostTerm(const FeedbackMatrixT& L);
     void stageWithEigen(int k);
     void stageWithSmallKernels(int k);
-    static void mirrorLowerTriangle(StateMatrixT& S);
 
     // Below this state dimension Eigen's (fixed-size, unrolled) products are as fast.
     static constexpr int kSmallKernelsMinStateDim = 12;
