@@ -3,6 +3,8 @@ find_package(LAPACK REQUIRED)
 ct_add_module(optcon
   src/Instantiations.cpp
   src/common/ConfigFile.cpp
+  src/constraint/Instantiations.cpp
+  src/lq/RiccatiIPMSettings.cpp
   src/lq/SmallMatrixKernels.cpp
   src/lqr/OrderedSchur.cpp
   src/mpc/MpcSettings.cpp

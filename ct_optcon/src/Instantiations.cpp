@@ -7,6 +7,7 @@ namespace optcon {
 
 constexpr int Dyn = Eigen::Dynamic;
 template class GNRiccatiSolver<Dyn, Dyn>;
+template class RiccatiIPMSolver<Dyn, Dyn>;
 template class NLOptConSolver<Dyn, Dyn>;
 template class CostFunctionAnalytical<Dyn, Dyn>;
 template class CostFunctionAD<Dyn, Dyn>;

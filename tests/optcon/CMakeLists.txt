@@ -1,9 +1,12 @@
 set(OPTCON_TESTS
   costfunction/CostFunctionTest
   costfunction/CostFunctionLoaderTest
+  constraint/ConstraintTest
+  constraint/ConstraintContainerTest
   lqr/RiccatiEquationsTest
   lq/GNRiccatiSolverTest
   lq/SmallMatrixKernelsTest
+  lq/RiccatiIPMSolverTest
   nloc/NLOptConSolverTest
   nloc/LQConvergenceTest
   nloc/NLOptConSettingsTest

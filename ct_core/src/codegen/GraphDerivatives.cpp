@@ -163,7 +163,8 @@ std::vector<char> formedNodes(const ExpressionGraph& g, const std::vector<int>& 
 // Forward sweep for `input`: tangent[j] = d node j / d input, for nodes that depend on it.
 std::vector<Scaled> forwardSweep(ExpressionGraph& g, int input, int lastNode,
                                  const std::vector<char>& formed) {
-    std::vector<Scaled> tangent(static_cast<std::size_t>(lastNode) + 1);
+    // An output may be an input node of lower index than `input` (g_k = x_0): size for both.
+    std::vector<Scaled> tangent(static_cast<std::size_t>(std::max(lastNode, input)) + 1);
     const int one = g.constant(1.0);
     tangent[static_cast<std::size_t>(input)] = {one, one};
     std::vector<Scaled> terms;

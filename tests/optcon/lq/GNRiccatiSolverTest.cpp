@@ -5,35 +5,12 @@
 #include <random>
 
 #include "DenseKKT.h"
+#include "RandomLQ.h"
 
 using namespace ct::optcon;
 
 namespace {
-template <int N, int M>
-std::shared_ptr<LQOCProblem<N, M>> randomProblem(int K, int n, int m, unsigned seed) {
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<double> d(-1.0, 1.0);
-    auto rnd = [&](int r, int c) {
-        return Eigen::MatrixXd::NullaryExpr(r, c, [&] { return d(gen); }).eval();
-    };
-    auto p = std::make_shared<LQOCProblem<N, M>>(K, n, m);
-    for (int k = 0; k <= K; ++k) {
-        const Eigen::MatrixXd Lq = rnd(n, n);
-        p->Q_[k] = Lq * Lq.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
-        p->qv_[k] = rnd(n, 1);
-        if (k == K)
-            break;
-        p->A_[k] = Eigen::MatrixXd::Identity(n, n) + 0.3 * rnd(n, n);
-        p->B_[k] = rnd(n, m);
-        p->b_[k] = 0.1 * rnd(n, 1);
-        const Eigen::MatrixXd Lr = rnd(m, m);
-        p->R_[k] = Lr * Lr.transpose() + Eigen::MatrixXd::Identity(m, m);
-        p->P_[k] = 0.1 * rnd(m, n);
-        p->rv_[k] = rnd(m, 1);
-    }
-    p->dx0_ = rnd(n, 1);
-    return p;
-}
+using ct_test::randomProblem;
 
 template <int N, int M>
 double maxDifferenceToKKT(GNRiccatiSolver<N, M>& solver, const LQOCProblem<N, M>& p) {
@@ -262,4 +239,117 @@ TEST(GNRiccatiSolver, RejectsConstrainedAndResizedProblems) {
                                       Eigen::Matrix<double, 1, 1>::Constant(-1),
                                       Eigen::Matrix<double, 1, 1>::Constant(1)),
                  ct::Error);  // lower bound above upper bound
+}
+
+// The vector half of the backward pass with the last factorisation equals a full solve with the
+// new vectors, on both product paths and with a shifted Hessian.
+template <int N, int M>
+void expectVectorPassEqualsSolve(int n, int m, RiccatiProducts products, double epsilon,
+                                 bool stabilized = false) {
+    auto p = randomProblem<N, M>(9, n, m, 41u);
+    RiccatiRegularization reg;
+    reg.epsilon = epsilon;
+    GNRiccatiSolver<N, M> partial(reg), full(reg);
+    partial.setMatrixProducts(products);
+    full.setMatrixProducts(products);
+    partial.setStabilizedRecursion(stabilized);
+    full.setStabilizedRecursion(stabilized);
+    partial.setProblem(p);
+    partial.solve();
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    for (int k = 0; k <= 9; ++k) {
+        p->qv_[k] = p->qv_[k].NullaryExpr(n, [&] { return d(gen); });
+        if (k < 9) {
+            p->rv_[k] = p->rv_[k].NullaryExpr(m, [&] { return d(gen); });
+            p->b_[k] = p->b_[k].NullaryExpr(n, [&] { return d(gen); });
+        }
+    }
+    partial.backwardVectorPass();
+    partial.computeStatesAndControls();
+    full.setProblem(p);
+    full.solve();
+    full.computeStatesAndControls();
+    for (int k = 0; k < 9; ++k) {
+        EXPECT_LT((partial.get_lv()[k] - full.get_lv()[k]).cwiseAbs().maxCoeff(), 1e-11) << k;
+        EXPECT_LT(
+            (partial.getSolutionControl()[k] - full.getSolutionControl()[k]).cwiseAbs().maxCoeff(),
+            1e-10);
+    }
+    EXPECT_NEAR(partial.getPredictedCostChange(), full.getPredictedCostChange(),
+                1e-10 * std::max(1.0, std::abs(full.getPredictedCostChange())));
+}
+
+TEST(GNRiccatiSolver, VectorPassEqualsFullSolve) {
+    expectVectorPassEqualsSolve<4, 2>(4, 2, RiccatiProducts::Eigen, 0.0);
+    expectVectorPassEqualsSolve<4, 2>(4, 2, RiccatiProducts::Eigen, 0.3);
+    expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(13, 4, RiccatiProducts::Eigen, 0.2);
+    expectVectorPassEqualsSolve<4, 2>(4, 2, RiccatiProducts::Eigen, 0.0, true);
+    expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(13, 4, RiccatiProducts::Eigen, 0.2,
+                                                                true);
+    if (smallkernels::available()) {
+        expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(
+            13, 4, RiccatiProducts::SmallMatrixKernels, 0.0);
+        expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(
+            13, 4, RiccatiProducts::SmallMatrixKernels, 0.2);
+    }
+}
+
+// The stabilised (Joseph-form) recursion gives the standard recursion's solution, also with a
+// shifted Hessian, and keeps S positive semidefinite where the standard form's cancellation does
+// not: a state weight of 1e10 on the controllable direction of a two-state chain.
+TEST(GNRiccatiSolver, StabilizedRecursionEqualsStandard) {
+    for (double epsilon : {0.0, 0.4}) {
+        auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(10, 6, 2, 77u);
+        RiccatiRegularization reg;
+        reg.epsilon = epsilon;
+        GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> standard(reg), stabilized(reg);
+        stabilized.setStabilizedRecursion(true);
+        EXPECT_FALSE(stabilized.usesSmallMatrixKernels());
+        for (auto* s : {&standard, &stabilized}) {
+            s->setProblem(p);
+            s->solve();
+            s->computeStatesAndControls();
+        }
+        for (int k = 0; k <= 10; ++k) {
+            EXPECT_LT((standard.getCostToGoHessians()[k] - stabilized.getCostToGoHessians()[k])
+                          .cwiseAbs()
+                          .maxCoeff(),
+                      1e-9);
+            EXPECT_LT((standard.getCostToGoGradients()[k] - stabilized.getCostToGoGradients()[k])
+                          .cwiseAbs()
+                          .maxCoeff(),
+                      1e-9);
+        }
+        for (int k = 0; k < 10; ++k)
+            EXPECT_LT((standard.getSolutionControl()[k] - stabilized.getSolutionControl()[k])
+                          .cwiseAbs()
+                          .maxCoeff(),
+                      1e-10);
+        EXPECT_NEAR(standard.getPredictedCostChange(), stabilized.getPredictedCostChange(), 1e-9);
+        if (epsilon == 0.0)
+            EXPECT_LT(maxDifferenceToKKT(stabilized, *p), 1e-9);
+    }
+}
+
+TEST(GNRiccatiSolver, StabilizedRecursionKeepsSPositive) {
+    // x1' = x1 + u, x2' = x2 + 0.5 x1: the huge weight on x1 is cancelled by u in one step.
+    auto p = std::make_shared<LQOCProblem<2, 1>>(6);
+    Eigen::Matrix2d A;
+    A << 1, 0, 0.5, 1;
+    const Eigen::Vector2d B(1, 0);
+    p->setFromTimeInvariantLinearQuadraticProblem(
+        A, B, Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity(), Eigen::RowVector2d::Zero(),
+        Eigen::Matrix<double, 1, 1>::Identity(), Eigen::Vector2d::Zero(),
+        Eigen::Matrix<double, 1, 1>::Zero(), Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero());
+    for (int k = 1; k <= 6; ++k)
+        p->Q_[k](0, 0) = 1e10;
+    GNRiccatiSolver<2, 1> stabilized;
+    stabilized.setStabilizedRecursion(true);
+    stabilized.setProblem(p);
+    stabilized.solve();
+    for (const auto& S : stabilized.getCostToGoHessians()) {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
+        EXPECT_GE(es.eigenvalues().minCoeff(), 0.0);
+    }
 }

@@ -22,7 +22,11 @@ void GNRiccatiSolver<N, M>::allocateWorkspace() {
     Sb_.setZero(n);
     H_.setZero(m, m);
     Hreg_.setZero(m, m);
-    negHinv_.setZero(m, m);
+    negHinv_.assign(K, ControlMatrixT::Zero(m, m));
+    hessianShift_.assign(K, ControlMatrixT::Zero(m, m));
+    stageShifted_.assign(K, 0);
+    wv_.setZero(n);
+    Blv_.setZero(n);
     At_.setZero(n, n);
     Bt_.setZero(m, n);
     Lt_.setZero(n, m);
@@ -124,7 +128,9 @@ void GNRiccatiSolver<N, M>::backwardStage(int k) {
     if (!this->problem_ || k < 0 || k >= this->problem_->getNumberOfStages())
         throw ct::Error("GNRiccatiSolver::backwardStage: stage " + std::to_string(k) +
                         " is not a stage of the problem (call setProblem and beginBackwardPass)");
-    if (useSmallKernels_)
+    if (stabilized_)
+        stabilizedStage(k);
+    else if (useSmallKernels_)
         stageWithSmallKernels(k);
     else
         stageWithEigen(k);
@@ -142,7 +148,7 @@ const typename GNRiccatiSolver<N, M>::FeedbackMatrixT& GNRiccatiSolver<N, M>::fe
 }
 
 template <int N, int M>
-void GNRiccatiSolver<N, M>::stageWithEigen(int k) {
+void GNRiccatiSolver<N, M>::stageGainsWithEigen(int k) {
     const auto& p = *this->problem_;
     const std::size_t i = static_cast<std::size_t>(k);
     const auto& A = p.A_[i];
@@ -168,11 +174,23 @@ void GNRiccatiSolver<N, M>::stageWithEigen(int k) {
         throwNotPositiveDefinite(k);
     // -Hreg^-1 once (m right-hand sides), then products: Eigen's triangular solve is slow for the
     // n columns of G at these sizes (a fifth of the stage's time with AVX-512).
-    negHinv_.setIdentity();
-    llt_.solveInPlace(negHinv_);
-    negHinv_ = -negHinv_;
-    L.noalias() = negHinv_ * G_;
-    lv.noalias() = negHinv_ * g_;
+    auto& negHinv = negHinv_[i];
+    negHinv.setIdentity();
+    llt_.solveInPlace(negHinv);
+    negHinv = -negHinv;
+    L.noalias() = negHinv * G_;
+    lv.noalias() = negHinv * g_;
+    keepHessianShift(k);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::stageWithEigen(int k) {
+    stageGainsWithEigen(k);
+    const auto& p = *this->problem_;
+    const std::size_t i = static_cast<std::size_t>(k);
+    const auto& A = p.A_[i];
+    const auto& L = this->L_[i];
+    const auto& lv = this->lv_[i];
 
     // S = Q + A'SA + L'HL + L'G + G'L. With L = -Hreg^-1 G the last three terms are
     // L'G + L'(H - Hreg)L, which is L'G alone when the regularisation left H unchanged. S is
@@ -206,6 +224,48 @@ void GNRiccatiSolver<N, M>::stageWithEigen(int k) {
 }
 
 template <int N, int M>
+void GNRiccatiSolver<N, M>::stabilizedStage(int k) {
+    stageGainsWithEigen(k);
+    const auto& p = *this->problem_;
+    const std::size_t i = static_cast<std::size_t>(k);
+    const auto& A = p.A_[i];
+    const auto& B = p.B_[i];
+    const auto& L = this->L_[i];
+    const auto& lv = this->lv_[i];
+    // The cost-to-go of the policy du = lv + L dx term by term (the Joseph form):
+    // S = Q + L'P + P'L + L'RL + (A + BL)'S'(A + BL), a sum of positive semidefinite parts, so
+    // that an ill-conditioned H (interior-point barrier weights) cannot make S indefinite
+    // through the cancellation in A'S'A - G'H^-1 G.
+    At_ = A;
+    At_.noalias() += B * L;    // A + BL
+    SA_.noalias() += SB_ * L;  // S'(A + BL)
+    auto& S = S_[i];
+    S = p.Q_[i];
+    S.noalias() += At_.transpose() * SA_;
+    HL_ = p.P_[i];
+    HL_.noalias() += 0.5 * p.R_[i] * L;   // P + RL/2
+    SA_.noalias() = L.transpose() * HL_;  // L'P + L'RL/2
+    S += SA_;
+    S += SA_.transpose();
+    // s = q + P'lv + L'(r + R lv + B'w) + A'w, w = s' + S'(b + B lv).
+    wv_ = Sb_;
+    wv_.noalias() += SB_ * lv;
+    g_ = p.rv_[i];
+    g_.noalias() += p.R_[i] * lv;
+    g_.noalias() += B.transpose() * wv_;
+    auto& s = sv_[i];
+    s = p.qv_[i];
+    s.noalias() += p.P_[i].transpose() * lv;
+    s.noalias() += L.transpose() * g_;
+    s.noalias() += A.transpose() * wv_;
+    Hl_.noalias() = H_ * lv;
+    // The model change lv'(g + H lv / 2) with the g of the gains: r + B'(s' + S'b).
+    g_ = p.rv_[i];
+    g_.noalias() += B.transpose() * Sb_;
+    predictedChange_ += lv.dot(g_) + 0.5 * lv.dot(Hl_);
+}
+
+template <int N, int M>
 void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
     // The same recursion as stageWithEigen. The kernels multiply column-major operands as they
     // are (X Y), so A', B' and L' are copied once per stage (O(n^2) against the O(n^3) products),
@@ -230,11 +290,12 @@ void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
     sk::multiplyAdd(m, 1, n, Bt_.data(), m, Sb_.data(), n, p.rv_[i].data(), m, g_.data(), m, false);
 
     regularize();
-    if (!sk::invertPositiveDefinite(m, Hreg_.data(), m, -1.0, negHinv_.data(), m,
-                                    inverseWork_.data()))
+    double* negHinv = negHinv_[i].data();
+    if (!sk::invertPositiveDefinite(m, Hreg_.data(), m, -1.0, negHinv, m, inverseWork_.data()))
         throwNotPositiveDefinite(k);
-    sk::multiply(m, n, m, negHinv_.data(), m, G_.data(), m, L.data(), m, false, false);
-    sk::multiply(m, 1, m, negHinv_.data(), m, g_.data(), m, lv.data(), m, false, false);
+    sk::multiply(m, n, m, negHinv, m, G_.data(), m, L.data(), m, false, false);
+    sk::multiply(m, 1, m, negHinv, m, g_.data(), m, lv.data(), m, false, false);
+    keepHessianShift(k);
 
     // S = Q + A'SA + L'(G + (H - Hreg) L), lower triangle, then mirrored (see stageWithEigen).
     auto& S = S_[i];
@@ -257,6 +318,67 @@ void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
     sk::multiplyAdd(n, 1, n, At_.data(), n, Sb_.data(), n, p.qv_[i].data(), n, s.data(), n, false);
     sk::multiply(n, 1, m, Lt_.data(), n, w_.data(), m, s.data(), n, true, false);
     predictedChange_ += lv.dot(g_) + 0.5 * lv.dot(Hl_);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::keepHessianShift(int k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    stageShifted_[i] = hessianShifted_ ? 1 : 0;
+    if (hessianShifted_)
+        hessianShift_[i] = H_ - Hreg_;
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::backwardVectorPass() {
+    if (!this->problem_)
+        throw ct::Error("GNRiccatiSolver::backwardVectorPass: no problem set (call setProblem)");
+    const auto& p = *this->problem_;
+    const int K = p.getNumberOfStages();
+    if (static_cast<int>(negHinv_.size()) != K)
+        throw ct::Error(
+            "GNRiccatiSolver::backwardVectorPass: the problem changed size since setProblem");
+    predictedChange_ = 0.0;
+    sv_[static_cast<std::size_t>(K)] = p.qv_[static_cast<std::size_t>(K)];
+    for (int k = K - 1; k >= 0; --k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        const auto& L = this->L_[i];
+        auto& lv = this->lv_[i];
+        // w = s' + S'b, g = r + B'w, lv = -Hreg^-1 g, s = q + A'w + L'(g + (H - Hreg) lv): the
+        // vector half of the stage (see stageWithSmallKernels for the last identity).
+        wv_ = sv_[i + 1];
+        wv_.noalias() += S_[i + 1] * p.b_[i];
+        g_ = p.rv_[i];
+        g_.noalias() += p.B_[i].transpose() * wv_;
+        lv.noalias() = negHinv_[i] * g_;
+        auto& s = sv_[i];
+        s = p.qv_[i];
+        if (stabilized_) {
+            // As stabilizedStage: s = q + P'lv + L'(r + R lv + B'w) + A'w, w = s' + S'(b + B lv).
+            predictedChange_ += lv.dot(g_);
+            Hl_ = g_;  // g of the gains, for the model change below
+            Blv_.noalias() = p.B_[i] * lv;
+            wv_.noalias() += S_[i + 1] * Blv_;
+            g_ = p.rv_[i];
+            g_.noalias() += p.R_[i] * lv;
+            g_.noalias() += p.B_[i].transpose() * wv_;
+            s.noalias() += p.P_[i].transpose() * lv;
+            s.noalias() += L.transpose() * g_;
+            s.noalias() += p.A_[i].transpose() * wv_;
+            // lv'H lv = -lv'g + lv'(H - Hreg) lv.
+            double lHl = -lv.dot(Hl_);
+            if (stageShifted_[i])
+                lHl += lv.dot(hessianShift_[i] * lv);
+            predictedChange_ += 0.5 * lHl;
+            continue;
+        }
+        Hl_ = g_;
+        if (stageShifted_[i])
+            Hl_.noalias() += hessianShift_[i] * lv;
+        s.noalias() += p.A_[i].transpose() * wv_;
+        s.noalias() += L.transpose() * Hl_;
+        // The model change lv'(g + H lv / 2) = lv'g / 2 + lv'(H - Hreg) lv / 2 (Hreg lv = -g).
+        predictedChange_ += 0.5 * lv.dot(g_) + 0.5 * lv.dot(Hl_ - g_);
+    }
 }
 
 template <int N, int M>

@@ -42,7 +42,15 @@ public:
      */
     void setMatrixProducts(RiccatiProducts products);
     //! True when the backward pass of the current problem runs on the small-matrix kernels.
-    bool usesSmallMatrixKernels() const { return useSmallKernels_; }
+    bool usesSmallMatrixKernels() const { return useSmallKernels_ && !stabilized_; }
+    /**
+     * The stabilised recursion: S = Q + L'P + P'L + L'RL + (A + BL)'S'(A + BL), a sum of positive
+     * semidefinite terms, instead of Q + A'S'A - G'H^-1 G, whose cancellation loses precision when
+     * H is ill-conditioned (the interior-point solver's barrier weights). About 1.5x the flops;
+     * Eigen products. The same solution in exact arithmetic.
+     */
+    void setStabilizedRecursion(bool stabilized) { stabilized_ = stabilized; }
+    bool usesStabilizedRecursion() const { return stabilized_; }
 
     void solve() override;
     /**
@@ -54,6 +62,12 @@ public:
     bool supportsStagewiseBackwardPass() const override { return true; }
     void beginBackwardPass() override;
     void backwardStage(int k) override;
+    /**
+     * Repeats only the vector half of the last backward pass (s_k, lv_k) for new b_k, q_k, r_k,
+     * with the matrices (A, B, Q, P, R) and the factorisations of the last solve(): O(n^2) a
+     * stage instead of O(n^3). The interior-point solver's corrector step uses it.
+     */
+    void backwardVectorPass();
     void computeStatesAndControls() override;
     void computeFeedbackMatrices() override {}  // solve() computes L_k
     void compute_lv() override {}               // solve() computes lv_k
@@ -72,13 +86,17 @@ private:
     [[noreturn]] void throwNotPositiveDefinite(int k) const;
     //! G + (H - Hreg) L, the factor of L' in S (G itself when H was not shifted).
     const FeedbackMatrixT& feedbackCostTerm(const FeedbackMatrixT& L);
+    void stageGainsWithEigen(int k);  // H, G, g, L, lv of stage k
     void stageWithEigen(int k);
+    void stabilizedStage(int k);
     void stageWithSmallKernels(int k);
+    void keepHessianShift(int k);  // H - Hreg of stage k, for backwardVectorPass
 
     // Below this state dimension Eigen's (fixed-size, unrolled) products are as fast.
     static constexpr int kSmallKernelsMinStateDim = 12;
     RiccatiProducts products_ = RiccatiProducts::Auto;
     bool useSmallKernels_ = false;
+    bool stabilized_ = false;
 
     std::vector<StateMatrixT> S_;
     std::vector<StateVectorT> sv_;
@@ -86,8 +104,12 @@ private:
     StateMatrixT SA_;
     StateControlMatrixT SB_;
     StateVectorT Sb_;
-    ControlMatrixT H_, Hreg_, negHinv_;  // negHinv_ = -Hreg^-1
-    StateMatrixT At_;                    // A', B', L' for the small-matrix kernels
+    ControlMatrixT H_, Hreg_;
+    std::vector<ControlMatrixT> negHinv_;       // -Hreg^-1 of every stage
+    std::vector<ControlMatrixT> hessianShift_;  // H - Hreg where stageShifted_
+    std::vector<char> stageShifted_;
+    StateVectorT wv_, Blv_;
+    StateMatrixT At_;  // A', B', L' for the small-matrix kernels
     FeedbackMatrixT Bt_;
     StateControlMatrixT Lt_;
     ControlVectorT w_;

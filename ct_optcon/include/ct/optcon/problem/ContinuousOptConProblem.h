@@ -7,6 +7,8 @@
 #include <ct/core/systems/ControlledSystem.h>
 #include <ct/core/systems/LinearSystem.h>
 
+#include "../constraint/ConstraintChecks.h"
+#include "../constraint/ConstraintContainerBase.h"
 #include "../costfunction/CostFunctionQuadratic.h"
 
 namespace ct {
@@ -14,11 +16,15 @@ namespace optcon {
 
 /**
  * @brief A continuous-time optimal control problem: min_u  integral_0^tf L(x, u, t) dt + Phi(x(tf))
- * subject to x' = f(x, u, t), x(0) = x0.
+ * subject to x' = f(x, u, t), x(0) = x0, and optionally to box constraints on inputs and states
+ * and general constraints lb <= g(x, u, t) <= ub.
  *
  * It holds the nonlinear system, its linearisation (a numerical-difference SystemLinearizer when
- * none is given) and the cost function, and validates them with verify().
- * Usage: `ContinuousOptConProblem<2, 1> problem(3.0, x0, system, cost, linearizer);`
+ * none is given), the cost function and the constraint containers (null when none), and
+ * validates them with verify(). The box containers must consist of box rows (one input or state
+ * each, coefficient 1: ControlInputConstraint, StateConstraint), which solvers treat natively.
+ * Usage: `ContinuousOptConProblem<2, 1> problem(3.0, x0, system, cost, linearizer);
+ * problem.setInputBoxConstraints(inputBoxes);`
  */
 template <int STATE_DIM, int CONTROL_DIM>
 class ContinuousOptConProblem {
@@ -27,6 +33,7 @@ public:
     using SystemPtr = std::shared_ptr<core::ControlledSystem<STATE_DIM, CONTROL_DIM>>;
     using LinearPtr = std::shared_ptr<core::LinearSystem<STATE_DIM, CONTROL_DIM>>;
     using CostPtr = std::shared_ptr<CostFunctionQuadratic<STATE_DIM, CONTROL_DIM>>;
+    using ConstraintPtr = std::shared_ptr<ConstraintContainerBase<STATE_DIM, CONTROL_DIM>>;
 
     ContinuousOptConProblem(double tf, const StateVectorT& x0, SystemPtr nonlinearSystem,
                             CostPtr costFunction, LinearPtr linearSystem = nullptr)
@@ -39,6 +46,18 @@ public:
             linearSystem_ =
                 std::make_shared<core::SystemLinearizer<STATE_DIM, CONTROL_DIM>>(system_);
         verify();
+    }
+    //! As above, with constraint containers (each may be null).
+    ContinuousOptConProblem(double tf, const StateVectorT& x0, SystemPtr nonlinearSystem,
+                            CostPtr costFunction, LinearPtr linearSystem,
+                            ConstraintPtr inputBoxConstraints,
+                            ConstraintPtr stateBoxConstraints = nullptr,
+                            ConstraintPtr generalConstraints = nullptr)
+        : ContinuousOptConProblem(tf, x0, std::move(nonlinearSystem), std::move(costFunction),
+                                  std::move(linearSystem)) {
+        setInputBoxConstraints(inputBoxConstraints);
+        setStateBoxConstraints(stateBoxConstraints);
+        setGeneralConstraints(generalConstraints);
     }
 
     //! Throws a ct::Error naming what is missing or inconsistent.
@@ -68,6 +87,12 @@ public:
         if (!os.str().empty())
             throw ct::Error(std::string(where) + ": " + os.str() + ", the system " +
                             std::to_string(n) + " and " + std::to_string(m));
+        if (inputBox_)
+            checkConstraintDims(*inputBox_, n, m, where, "the input box constraints");
+        if (stateBox_)
+            checkConstraintDims(*stateBox_, n, m, where, "the state box constraints");
+        if (general_)
+            checkConstraintDims(*general_, n, m, where, "the general constraints");
     }
 
     double getTimeHorizon() const { return tf_; }
@@ -95,15 +120,53 @@ public:
         cost_ = c;
         verify();
     }
+    /**
+     * @brief Box constraints on inputs (null: none). Every row must bound one input with
+     * coefficient 1 and the container must have the system's dimensions; nothing changes if not.
+     */
+    void setInputBoxConstraints(const ConstraintPtr& constraints) {
+        checkConstraints(constraints, "setInputBoxConstraints", "the input box constraints");
+        if (constraints)
+            checkBoxConstraints(*constraints, true,
+                                "ContinuousOptConProblem::setInputBoxConstraints");
+        inputBox_ = constraints;
+    }
+    //! Box constraints on states (null: none); every row must bound one state with coefficient 1.
+    void setStateBoxConstraints(const ConstraintPtr& constraints) {
+        checkConstraints(constraints, "setStateBoxConstraints", "the state box constraints");
+        if (constraints)
+            checkBoxConstraints(*constraints, false,
+                                "ContinuousOptConProblem::setStateBoxConstraints");
+        stateBox_ = constraints;
+    }
+    //! General constraints lb <= g(x, u, t) <= ub (null: none).
+    void setGeneralConstraints(const ConstraintPtr& constraints) {
+        checkConstraints(constraints, "setGeneralConstraints", "the general constraints");
+        general_ = constraints;
+    }
+    const ConstraintPtr& getInputBoxConstraints() const { return inputBox_; }
+    const ConstraintPtr& getStateBoxConstraints() const { return stateBox_; }
+    const ConstraintPtr& getGeneralConstraints() const { return general_; }
+    bool hasInputBoxConstraints() const { return inputBox_ != nullptr; }
+    bool hasStateBoxConstraints() const { return stateBox_ != nullptr; }
+    bool hasGeneralConstraints() const { return general_ != nullptr; }
+
     int stateDim() const { return system_->stateDim(); }
     int controlDim() const { return system_->controlDim(); }
 
 private:
+    void checkConstraints(const ConstraintPtr& c, const char* setter, const char* which) const {
+        if (c)
+            checkConstraintDims(*c, system_->stateDim(), system_->controlDim(),
+                                std::string("ContinuousOptConProblem::") + setter, which);
+    }
+
     double tf_;
     StateVectorT x0_;
     SystemPtr system_;
     LinearPtr linearSystem_;
     CostPtr cost_;
+    ConstraintPtr inputBox_, stateBox_, general_;
 };
 
 //! The original toolbox's name for the continuous-time problem.

@@ -6,6 +6,8 @@
 #include <ct/core/systems/discrete/DiscreteControlledSystem.h>
 #include <ct/core/systems/discrete/DiscreteLinearSystem.h>
 
+#include "../constraint/ConstraintChecks.h"
+#include "../constraint/ConstraintContainerBase.h"
 #include "../costfunction/CostFunctionQuadratic.h"
 
 namespace ct {
@@ -13,7 +15,10 @@ namespace optcon {
 
 /**
  * @brief A discrete-time optimal control problem: min_u sum_{k<K} L(x_k, u_k, k) + Phi(x_K)
- * subject to x_{k+1} = f(x_k, u_k, k), x_0 = x0. Stage k is passed to the cost as time k.
+ * subject to x_{k+1} = f(x_k, u_k, k), x_0 = x0, and optionally to box constraints on inputs
+ * and states and general constraints lb <= g(x_k, u_k, k) <= ub (containers, null when none).
+ * Stage k is passed to the cost and the constraints as time k. The box containers must consist
+ * of box rows (ControlInputConstraint, StateConstraint), which solvers treat natively.
  * Usage: `DiscreteOptConProblem<2, 1> problem(50, x0, discreteSystem, cost, discreteLinear);`
  */
 template <int STATE_DIM, int CONTROL_DIM>
@@ -23,6 +28,7 @@ public:
     using SystemPtr = std::shared_ptr<core::DiscreteControlledSystem<STATE_DIM, CONTROL_DIM>>;
     using LinearPtr = std::shared_ptr<core::DiscreteLinearSystem<STATE_DIM, CONTROL_DIM>>;
     using CostPtr = std::shared_ptr<CostFunctionQuadratic<STATE_DIM, CONTROL_DIM>>;
+    using ConstraintPtr = std::shared_ptr<ConstraintContainerBase<STATE_DIM, CONTROL_DIM>>;
 
     DiscreteOptConProblem(int K, const StateVectorT& x0, SystemPtr nonlinearSystem,
                           CostPtr costFunction, LinearPtr linearSystem)
@@ -32,6 +38,18 @@ public:
           linearSystem_(std::move(linearSystem)),
           cost_(std::move(costFunction)) {
         verify();
+    }
+    //! As above, with constraint containers (each may be null).
+    DiscreteOptConProblem(int K, const StateVectorT& x0, SystemPtr nonlinearSystem,
+                          CostPtr costFunction, LinearPtr linearSystem,
+                          ConstraintPtr inputBoxConstraints,
+                          ConstraintPtr stateBoxConstraints = nullptr,
+                          ConstraintPtr generalConstraints = nullptr)
+        : DiscreteOptConProblem(K, x0, std::move(nonlinearSystem), std::move(costFunction),
+                                std::move(linearSystem)) {
+        setInputBoxConstraints(inputBoxConstraints);
+        setStateBoxConstraints(stateBoxConstraints);
+        setGeneralConstraints(generalConstraints);
     }
 
     //! Throws a ct::Error naming what is missing or inconsistent.
@@ -57,6 +75,12 @@ public:
                << ", cost function " << cost_->stateDim() << "/" << cost_->controlDim();
             throw ct::Error(os.str());
         }
+        if (inputBox_)
+            checkConstraintDims(*inputBox_, n, m, where, "the input box constraints");
+        if (stateBox_)
+            checkConstraintDims(*stateBox_, n, m, where, "the state box constraints");
+        if (general_)
+            checkConstraintDims(*general_, n, m, where, "the general constraints");
     }
 
     int getTimeHorizon() const { return K_; }
@@ -73,12 +97,50 @@ public:
     const LinearPtr& getLinearSystem() const { return linearSystem_; }
     const CostPtr& getCostFunction() const { return cost_; }
 
+    /**
+     * @brief Box constraints on inputs (null: none). Every row must bound one input with
+     * coefficient 1 and the container must have the system's dimensions; nothing changes if not.
+     */
+    void setInputBoxConstraints(const ConstraintPtr& constraints) {
+        checkConstraints(constraints, "setInputBoxConstraints", "the input box constraints");
+        if (constraints)
+            checkBoxConstraints(*constraints, true,
+                                "DiscreteOptConProblem::setInputBoxConstraints");
+        inputBox_ = constraints;
+    }
+    //! Box constraints on states (null: none); every row must bound one state with coefficient 1.
+    void setStateBoxConstraints(const ConstraintPtr& constraints) {
+        checkConstraints(constraints, "setStateBoxConstraints", "the state box constraints");
+        if (constraints)
+            checkBoxConstraints(*constraints, false,
+                                "DiscreteOptConProblem::setStateBoxConstraints");
+        stateBox_ = constraints;
+    }
+    //! General constraints lb <= g(x_k, u_k, k) <= ub (null: none).
+    void setGeneralConstraints(const ConstraintPtr& constraints) {
+        checkConstraints(constraints, "setGeneralConstraints", "the general constraints");
+        general_ = constraints;
+    }
+    const ConstraintPtr& getInputBoxConstraints() const { return inputBox_; }
+    const ConstraintPtr& getStateBoxConstraints() const { return stateBox_; }
+    const ConstraintPtr& getGeneralConstraints() const { return general_; }
+    bool hasInputBoxConstraints() const { return inputBox_ != nullptr; }
+    bool hasStateBoxConstraints() const { return stateBox_ != nullptr; }
+    bool hasGeneralConstraints() const { return general_ != nullptr; }
+
 private:
+    void checkConstraints(const ConstraintPtr& c, const char* setter, const char* which) const {
+        if (c)
+            checkConstraintDims(*c, system_->stateDim(), system_->controlDim(),
+                                std::string("DiscreteOptConProblem::") + setter, which);
+    }
+
     int K_;
     StateVectorT x0_;
     SystemPtr system_;
     LinearPtr linearSystem_;
     CostPtr cost_;
+    ConstraintPtr inputBox_, stateBox_, general_;
 };
 
 }  // namespace optcon

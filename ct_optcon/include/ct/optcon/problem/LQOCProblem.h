@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -122,9 +123,10 @@ public:
     }
 
     /**
-     * @brief Box bounds on the deviations: x_lb <= dx_k <= x_ub (k = 1..K) and u_lb <= du_k <=
-     * u_ub (k = 0..K-1). Throws if a lower bound exceeds its upper bound. (Solved by the
-     * constrained LQ solvers of a later issue; GNRiccatiSolver rejects constrained problems.)
+     * @brief Box bounds on the deviations: x_lb <= dx_k <= x_ub (k = 1..K; dx_0 is given, so its
+     * bounds are not imposed) and u_lb <= du_k <= u_ub (k = 0..K-1), the same at every stage.
+     * Infinite entries mean "no bound". Throws if a lower bound exceeds its upper bound or is NaN.
+     * Solved by RiccatiIPMSolver; GNRiccatiSolver rejects constrained problems.
      */
     void setBoxConstraints(const StateVectorT& x_lb, const StateVectorT& x_ub,
                            const ControlVectorT& u_lb, const ControlVectorT& u_ub) {
@@ -140,6 +142,17 @@ public:
         u_lb_.assign(static_cast<std::size_t>(K_), u_lb);
         u_ub_.assign(static_cast<std::size_t>(K_), u_ub);
         hasBoxConstraints_ = true;
+    }
+    /**
+     * @brief Box bounds at every stage, all infinite (no bound) until the arrays x_lb_, x_ub_,
+     * u_lb_, u_ub_ are written stage by stage (what the nonlinear solvers do every iteration).
+     */
+    void enableBoxConstraints() {
+        const double inf = std::numeric_limits<double>::infinity();
+        setBoxConstraints(StateVectorT::Constant(stateDim_, -inf),
+                          StateVectorT::Constant(stateDim_, inf),
+                          ControlVectorT::Constant(controlDim_, -inf),
+                          ControlVectorT::Constant(controlDim_, inf));
     }
     /**
      * @brief General bounds d_lb <= C dx_k + D du_k <= d_ub at every stage (D unused at K).
@@ -158,7 +171,72 @@ public:
         d_ub_.assign(static_cast<std::size_t>(K_ + 1), d_ub);
         C_.assign(static_cast<std::size_t>(K_ + 1), C);
         D_.assign(static_cast<std::size_t>(K_ + 1), D);
+        d_soft_Z_.clear();
+        d_soft_z_.clear();
         hasGeneralConstraints_ = true;
+    }
+    /**
+     * @brief General constraints with ngIntermediate rows at stages 0..K-1 and ngTerminal rows at
+     * stage K, zero matrices and infinite bounds, to be written stage by stage (C_, D_, d_lb_,
+     * d_ub_). Either count may be 0.
+     */
+    void enableGeneralConstraints(int ngIntermediate, int ngTerminal) {
+        if (ngIntermediate < 0 || ngTerminal < 0)
+            throw ct::Error("LQOCProblem::enableGeneralConstraints: negative constraint count (" +
+                            std::to_string(ngIntermediate) + ", " + std::to_string(ngTerminal) +
+                            ")");
+        const double inf = std::numeric_limits<double>::infinity();
+        const std::size_t K = static_cast<std::size_t>(K_);
+        d_lb_.assign(K + 1, Eigen::VectorXd::Constant(ngIntermediate, -inf));
+        d_ub_.assign(K + 1, Eigen::VectorXd::Constant(ngIntermediate, inf));
+        C_.assign(K + 1, Eigen::MatrixXd::Zero(ngIntermediate, stateDim_));
+        D_.assign(K + 1, Eigen::MatrixXd::Zero(ngIntermediate, controlDim_));
+        d_lb_[K].setConstant(ngTerminal, -inf);
+        d_ub_[K].setConstant(ngTerminal, inf);
+        C_[K].setZero(ngTerminal, stateDim_);
+        D_[K].setZero(ngTerminal, controlDim_);
+        d_soft_Z_.clear();
+        d_soft_z_.clear();
+        hasGeneralConstraints_ = true;
+    }
+    /**
+     * @brief Makes the box bounds soft: a violation v >= 0 of either bound of entry i costs
+     * z_i v + Z_i v^2 / 2 instead of being forbidden; entries with Z_i = z_i = 0 stay hard. The
+     * same weights at every stage (the arrays x_soft_Z_, ... may be written per stage). Requires
+     * the box constraints to be set; Z, z must be finite and >= 0.
+     */
+    void setSoftBoxConstraints(const StateVectorT& x_Z, const StateVectorT& x_z,
+                               const ControlVectorT& u_Z, const ControlVectorT& u_z) {
+        const char* where = "LQOCProblem::setSoftBoxConstraints";
+        if (!hasBoxConstraints_)
+            throw ct::Error(std::string(where) + ": set the box constraints first");
+        checkPenalty(x_Z, stateDim_, where, "x_Z");
+        checkPenalty(x_z, stateDim_, where, "x_z");
+        checkPenalty(u_Z, controlDim_, where, "u_Z");
+        checkPenalty(u_z, controlDim_, where, "u_z");
+        x_soft_Z_.assign(static_cast<std::size_t>(K_ + 1), x_Z);
+        x_soft_z_.assign(static_cast<std::size_t>(K_ + 1), x_z);
+        u_soft_Z_.assign(static_cast<std::size_t>(K_), u_Z);
+        u_soft_z_.assign(static_cast<std::size_t>(K_), u_z);
+    }
+    /**
+     * @brief Soft general constraints, as setSoftBoxConstraints; Z and z have one entry per row of
+     * the intermediate stages' constraints, Z_f and z_f per row of the terminal stage's.
+     */
+    void setSoftGeneralConstraints(const Eigen::VectorXd& Z, const Eigen::VectorXd& z,
+                                   const Eigen::VectorXd& Z_f, const Eigen::VectorXd& z_f) {
+        const char* where = "LQOCProblem::setSoftGeneralConstraints";
+        if (!hasGeneralConstraints_)
+            throw ct::Error(std::string(where) + ": set the general constraints first");
+        const std::size_t K = static_cast<std::size_t>(K_);
+        checkPenalty(Z, d_lb_[0].size(), where, "Z");
+        checkPenalty(z, d_lb_[0].size(), where, "z");
+        checkPenalty(Z_f, d_lb_[K].size(), where, "Z_f");
+        checkPenalty(z_f, d_lb_[K].size(), where, "z_f");
+        d_soft_Z_.assign(K + 1, Z);
+        d_soft_z_.assign(K + 1, z);
+        d_soft_Z_[K] = Z_f;
+        d_soft_z_[K] = z_f;
     }
     void clearConstraints() {
         hasBoxConstraints_ = hasGeneralConstraints_ = false;
@@ -170,6 +248,19 @@ public:
         d_ub_.clear();
         C_.clear();
         D_.clear();
+        x_soft_Z_.clear();
+        x_soft_z_.clear();
+        u_soft_Z_.clear();
+        u_soft_z_.clear();
+        d_soft_Z_.clear();
+        d_soft_z_.clear();
+    }
+    bool hasSoftBoxConstraints() const { return !x_soft_Z_.empty(); }
+    bool hasSoftGeneralConstraints() const { return !d_soft_Z_.empty(); }
+    //! Rows of the general constraints at stage k (0 without general constraints).
+    int getNumberOfGeneralConstraints(int k) const {
+        return hasGeneralConstraints_ ? static_cast<int>(d_lb_[static_cast<std::size_t>(k)].size())
+                                      : 0;
     }
     bool isBoxConstrained() const { return hasBoxConstraints_; }
     bool isGeneralConstrained() const { return hasGeneralConstraints_; }
@@ -218,13 +309,28 @@ public:
     std::vector<double> q_;
     StateVectorT dx0_;  //!< the initial deviation dx_0
 
-    // Constraint data (empty unless set).
+    // Constraint data (empty unless set): bounds on the deviations, infinite where there is none.
     std::vector<StateVectorT> x_lb_, x_ub_;
     std::vector<ControlVectorT> u_lb_, u_ub_;
     std::vector<Eigen::VectorXd> d_lb_, d_ub_;
     std::vector<Eigen::MatrixXd> C_, D_;
+    // Soft-constraint penalties (empty: all hard): quadratic Z and linear z weights on a violation.
+    std::vector<StateVectorT> x_soft_Z_, x_soft_z_;
+    std::vector<ControlVectorT> u_soft_Z_, u_soft_z_;
+    std::vector<Eigen::VectorXd> d_soft_Z_, d_soft_z_;
 
 private:
+    template <typename V>
+    static void checkPenalty(const V& w, Eigen::Index size, const char* where, const char* what) {
+        core::checkSize(w, size, where, what);
+        for (Eigen::Index i = 0; i < w.size(); ++i)
+            if (!(w(i) >= 0.0) || !std::isfinite(w(i))) {
+                std::ostringstream os;
+                os << where << ": soft-constraint weight " << what << "(" << i
+                   << ") must be finite and >= 0, got " << w(i);
+                throw ct::Error(os.str());
+            }
+    }
     template <typename V>
     static void checkBounds(const V& lb, const V& ub, const char* where, const char* what) {
         for (Eigen::Index i = 0; i < lb.size(); ++i)
