@@ -161,6 +161,24 @@ TEST(ExpressionGraph, SparsityIsStructural) {
     EXPECT_EQ(pattern, expected);
 }
 
+TEST(ExpressionGraph, JacobianOfAnOutputThatIsAnEarlierInput) {
+    // g(x) = [x_0] w.r.t. x_0..x_2: the output is input node 0, below inputs 1 and 2. The forward
+    // sweep once sized its tangents by the last output node and wrote past them for x_1 and x_2.
+    auto f = [](const auto& x, auto& y) { y(0) = x(0); };
+    for (DifferentiationMode mode :
+         {DifferentiationMode::Forward, DifferentiationMode::Reverse, DifferentiationMode::Auto}) {
+        Trace<3, 1, decltype(f)> trace(f);
+        ASSERT_EQ(trace.outputs, std::vector<int>{0});
+        const SparseNodes J = buildJacobian(trace.graph, trace.outputs, 3, mode);
+        const Eigen::Vector3d x(0.4, -1.3, 2.1);
+        std::vector<double> v;
+        trace.graph.evaluate(x.data(), v);
+        EXPECT_EQ(trace.dense(J, v), Eigen::RowVector3d(1.0, 0.0, 0.0))
+            << "mode " << static_cast<int>(mode);
+        EXPECT_EQ(J.size(), 1u);
+    }
+}
+
 TEST(ExpressionGraph, MergesCommonSubexpressionsAndFoldsConstants) {
     ExpressionGraph g(2);
     const ADCGScalar a(&g, g.input(0)), b(&g, g.input(1));

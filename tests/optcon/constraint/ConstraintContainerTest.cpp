@@ -5,13 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
-#include <atomic>
-#include <cstdlib>
+#include <array>
 #include <filesystem>
-#include <limits>
-#include <new>
 #include <random>
-#include <set>
 
 #include <ct/core/systems/LTISystem.h>
 #include <ct/core/systems/discrete/DiscreteLTISystem.h>
@@ -27,41 +23,12 @@
 #include <ct/optcon/problem/ContinuousOptConProblem.h>
 #include <ct/optcon/problem/DiscreteOptConProblem.h>
 
+#include "../AllocationCounter.h"
 #include "ExpectError.h"
-
-// GCC pairs the replaced operator new with its own delete when inlining and then flags our free()
-// of memory that our operator new took from malloc: a false positive for this replacement.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t size) {
-    if (g_counting.load())
-        ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    return operator new(size);
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
+#include "TestVectors.h"
 
 using namespace ct::optcon;
+using namespace ct_test;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using Eigen::VectorXi;
@@ -70,23 +37,6 @@ using Vec2 = Eigen::Vector2d;
 constexpr int Dyn = Eigen::Dynamic;
 
 namespace {
-
-const double kInf = std::numeric_limits<double>::infinity();
-
-VectorXd vec(std::initializer_list<double> v) {
-    VectorXd r(static_cast<Eigen::Index>(v.size()));
-    Eigen::Index i = 0;
-    for (double d : v)
-        r(i++) = d;
-    return r;
-}
-VectorXi veci(std::initializer_list<int> v) {
-    VectorXi r(static_cast<Eigen::Index>(v.size()));
-    Eigen::Index i = 0;
-    for (int d : v)
-        r(i++) = d;
-    return r;
-}
 
 // A JIT cache folder of this test binary's own, removed at exit.
 class JitCacheEnvironment : public ::testing::Environment {
@@ -137,6 +87,13 @@ void fill(ConstraintContainerBase<N, M>& c) {
         std::make_shared<LinearConstraint<N, M>>(C2, D2, vec({-kInf, 0}), vec({3, kInf})));
 }
 
+// Two containers as one list, to run the same checks on each (usually analytical and AD).
+template <int N, int M>
+std::array<ConstraintContainerBase<N, M>*, 2> both(ConstraintContainerBase<N, M>& a,
+                                                   ConstraintContainerBase<N, M>& b) {
+    return {&a, &b};
+}
+
 struct Point {
     Vec4 x;
     Vec2 u;
@@ -178,13 +135,6 @@ double difference(const Snapshot& a, const Snapshot& b) {
                      maxAbs(a.Jui - b.Jui), maxAbs(a.Jxt - b.Jxt), maxAbs(a.Jut - b.Jut)});
 }
 
-using Pattern = std::set<std::pair<int, int>>;
-Pattern asSet(const VectorXi& rows, const VectorXi& cols) {
-    Pattern s;
-    for (Eigen::Index e = 0; e < rows.size(); ++e)
-        s.insert({rows(e), cols(e)});
-    return s;
-}
 struct Patterns {
     VectorXi rxi, cxi, rui, cui, rxt, cxt, rut, cut;
 };
@@ -288,9 +238,7 @@ TEST(ConstraintContainer, JacobiansMatchCentralDifferences) {
     ConstraintContainerAD<4, 2> ad;
     fill(analytical);
     fill(ad);
-    for (ConstraintContainerBase<4, 2>* c :
-         {static_cast<ConstraintContainerBase<4, 2>*>(&analytical),
-          static_cast<ConstraintContainerBase<4, 2>*>(&ad)}) {
+    for (ConstraintContainerBase<4, 2>* c : both(analytical, ad)) {
         for (const auto& pt : randomPoints(4)) {
             c->setCurrentStateAndControl(pt.x, pt.u, pt.t);
             const Snapshot s = snapshot(*c);
@@ -506,9 +454,7 @@ TEST(ConstraintContainer, AddingATermAfterInitializeReinitializes) {
     ad.compileJIT("ct_constraint_test_grow", JitCacheEnvironment::settings);
     const Vec4 x(0.1, 0.2, 0.3, 0.4);
     const Vec2 u(-0.5, 0.6);
-    for (ConstraintContainerBase<4, 2>* c :
-         {static_cast<ConstraintContainerBase<4, 2>*>(&analytical),
-          static_cast<ConstraintContainerBase<4, 2>*>(&ad)}) {
+    for (ConstraintContainerBase<4, 2>* c : both(analytical, ad)) {
         c->setCurrentStateAndControl(x, u, 0.0);
         const VectorXd before = c->evaluateIntermediate();
         ASSERT_EQ(before.size(), 6);
@@ -540,9 +486,7 @@ TEST(ConstraintContainer, ClonesAreIndependent) {
     fill(ad);
     ad.compileJIT("ct_constraint_test", JitCacheEnvironment::settings);
     const auto points = randomPoints(2);
-    for (ConstraintContainerBase<4, 2>* c :
-         {static_cast<ConstraintContainerBase<4, 2>*>(&analytical),
-          static_cast<ConstraintContainerBase<4, 2>*>(&ad)}) {
+    for (ConstraintContainerBase<4, 2>* c : both(analytical, ad)) {
         c->setCurrentStateAndControl(points[0].x, points[0].u, points[0].t);
         const VectorXd& g = c->evaluateIntermediate();
         const MatrixXd& J = c->jacobianStateIntermediate();
@@ -582,42 +526,35 @@ long allocationsDuringEvaluations(ConstraintContainerBase<N, M>& c) {
         us.emplace_back(pt.u);
     }
     double sum = 0.0;
-    g_allocations = 0;
-    g_counting = true;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        c.setCurrentStateAndControl(xs[i], us[i], points[i].t);
-        // Values first (the values-only path), then the Jacobians.
-        sum += c.evaluateIntermediate().sum() + c.evaluateTerminal().sum();
-        sum += c.getTotalBoundsViolationIntermediate().sum();
-        sum += c.jacobianStateIntermediate().sum() + c.jacobianInputIntermediate().sum();
-        sum += c.jacobianStateTerminal().sum() + c.jacobianInputTerminal().sum();
-        sum +=
-            c.jacobianStateSparseIntermediate().sum() + c.jacobianInputSparseIntermediate().sum();
-        sum += c.jacobianStateSparseTerminal().sum() + c.jacobianInputSparseTerminal().sum();
-        sum += c.getLowerBoundsIntermediate().size() + c.getUpperBoundsTerminal().size();
-        sum += static_cast<double>(c.getConstraintsCount() +
-                                   c.getJacobianStateNonZeroCountIntermediate());
-    }
-    g_counting = false;
+    const long allocations = ct_test::countAllocations([&] {
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            c.setCurrentStateAndControl(xs[i], us[i], points[i].t);
+            // Values first (the values-only path), then the Jacobians.
+            sum += c.evaluateIntermediate().sum() + c.evaluateTerminal().sum();
+            sum += c.getTotalBoundsViolationIntermediate().sum();
+            sum += c.jacobianStateIntermediate().sum() + c.jacobianInputIntermediate().sum();
+            sum += c.jacobianStateTerminal().sum() + c.jacobianInputTerminal().sum();
+            sum += c.jacobianStateSparseIntermediate().sum() +
+                   c.jacobianInputSparseIntermediate().sum();
+            sum += c.jacobianStateSparseTerminal().sum() + c.jacobianInputSparseTerminal().sum();
+            sum += c.getLowerBoundsIntermediate().size() + c.getUpperBoundsTerminal().size();
+            sum += static_cast<double>(c.getConstraintsCount() +
+                                       c.getJacobianStateNonZeroCountIntermediate());
+        }
+    });
     EXPECT_TRUE(std::isfinite(sum));
-    return g_allocations.load();
+    return allocations;
 }
 }  // namespace
 
 TEST(ConstraintContainer, CountingAllocatorSeesAllocations) {
-    g_allocations = 0;
-    g_counting = true;
-    auto* p = new std::vector<double>(100);
-    g_counting = false;
+    std::vector<double>* p = nullptr;
+    EXPECT_GE(ct_test::countAllocations([&] { p = new std::vector<double>(100); }), 2);
     delete p;
-    EXPECT_GE(g_allocations.load(), 2);
     ConstraintContainerAnalytical<4, 2> c;
     fill(c);
-    g_allocations = 0;
-    g_counting = true;
-    c.initialize();  // sizing the buffers does allocate, so the counter is live here
-    g_counting = false;
-    EXPECT_GT(g_allocations.load(), 0);
+    // Sizing the buffers does allocate, so the counter is live here.
+    EXPECT_GT(ct_test::countAllocations([&] { c.initialize(); }), 0);
 }
 
 TEST(ConstraintContainer, NoAllocationAfterInitialize) {

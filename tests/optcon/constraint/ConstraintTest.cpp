@@ -5,8 +5,6 @@
 
 #include <cmath>
 #include <limits>
-#include <set>
-#include <utility>
 
 #include <ct/core/derivatives/codegen/GraphDerivatives.h>
 #include <ct/optcon/constraint/term/ControlInputConstraint.h>
@@ -16,8 +14,10 @@
 #include <ct/optcon/constraint/term/TerminalConstraint.h>
 
 #include "ExpectError.h"
+#include "TestVectors.h"
 
 using namespace ct::optcon;
+using namespace ct_test;
 using ct::core::ADCGScalar;
 using ct::core::codegen::ExpressionGraph;
 using Term = ConstraintBase<4, 2>;
@@ -29,25 +29,9 @@ using Eigen::VectorXi;
 
 namespace {
 
-const double kInf = std::numeric_limits<double>::infinity();
 const Vec4 kX(0.3, -0.7, 1.1, 0.5);
 const Vec2 kU(0.2, -0.4);
 const double kT = 0.7;
-
-VectorXd vec(std::initializer_list<double> v) {
-    VectorXd r(static_cast<Eigen::Index>(v.size()));
-    Eigen::Index i = 0;
-    for (double d : v)
-        r(i++) = d;
-    return r;
-}
-VectorXi veci(std::initializer_list<int> v) {
-    VectorXi r(static_cast<Eigen::Index>(v.size()));
-    Eigen::Index i = 0;
-    for (int d : v)
-        r(i++) = d;
-    return r;
-}
 
 template <int N, int M>
 struct Derivs {
@@ -83,7 +67,7 @@ Derivs<N, M> centralDifferences(ConstraintBase<N, M>& term,
 struct Traced {
     VectorXd g;
     MatrixXd Jx, Ju;
-    std::set<std::pair<int, int>> patternX, patternU;
+    Pattern patternX, patternU;
 };
 template <int N, int M>
 Traced traceTerm(const ConstraintBase<N, M>& term,
@@ -126,13 +110,6 @@ Traced traceTerm(const ConstraintBase<N, M>& term,
         }
     }
     return r;
-}
-
-std::set<std::pair<int, int>> asSet(const VectorXi& rows, const VectorXi& cols) {
-    std::set<std::pair<int, int>> s;
-    for (Eigen::Index e = 0; e < rows.size(); ++e)
-        s.insert({rows(e), cols(e)});
-    return s;
 }
 
 // Every generic check of a built-in term at (x, u, t): analytic Jacobians against central

@@ -287,6 +287,9 @@ TEST(GNRiccatiSolver, VectorPassEqualsFullSolve) {
     expectVectorPassEqualsSolve<4, 2>(4, 2, RiccatiProducts::Eigen, 0.0, true);
     expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(13, 4, RiccatiProducts::Eigen, 0.2,
                                                                 true);
+    if (smallkernels::available())
+        expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(
+            13, 4, RiccatiProducts::SmallMatrixKernels, 0.2, true);
     if (smallkernels::available()) {
         expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(
             13, 4, RiccatiProducts::SmallMatrixKernels, 0.0);
@@ -299,37 +302,43 @@ TEST(GNRiccatiSolver, VectorPassEqualsFullSolve) {
 // shifted Hessian, and keeps S positive semidefinite where the standard form's cancellation does
 // not: a state weight of 1e10 on the controllable direction of a two-state chain.
 TEST(GNRiccatiSolver, StabilizedRecursionEqualsStandard) {
-    for (double epsilon : {0.0, 0.4}) {
-        auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(10, 6, 2, 77u);
-        RiccatiRegularization reg;
-        reg.epsilon = epsilon;
-        GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> standard(reg), stabilized(reg);
-        stabilized.setStabilizedRecursion(true);
-        EXPECT_FALSE(stabilized.usesSmallMatrixKernels());
-        for (auto* s : {&standard, &stabilized}) {
-            s->setProblem(p);
-            s->solve();
-            s->computeStatesAndControls();
+    std::vector<RiccatiProducts> products{RiccatiProducts::Eigen};
+    if (smallkernels::available())
+        products.push_back(RiccatiProducts::SmallMatrixKernels);
+    for (RiccatiProducts product : products)
+        for (double epsilon : {0.0, 0.4}) {
+            auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(10, 14, 5, 77u);
+            RiccatiRegularization reg;
+            reg.epsilon = epsilon;
+            GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> standard(reg), stabilized(reg);
+            stabilized.setMatrixProducts(product);
+            stabilized.setStabilizedRecursion(true);
+            for (auto* s : {&standard, &stabilized}) {
+                s->setProblem(p);
+                s->solve();
+                s->computeStatesAndControls();
+            }
+            for (int k = 0; k <= 10; ++k) {
+                EXPECT_LT((standard.getCostToGoHessians()[k] - stabilized.getCostToGoHessians()[k])
+                              .cwiseAbs()
+                              .maxCoeff(),
+                          1e-9);
+                EXPECT_LT(
+                    (standard.getCostToGoGradients()[k] - stabilized.getCostToGoGradients()[k])
+                        .cwiseAbs()
+                        .maxCoeff(),
+                    1e-9);
+            }
+            for (int k = 0; k < 10; ++k)
+                EXPECT_LT((standard.getSolutionControl()[k] - stabilized.getSolutionControl()[k])
+                              .cwiseAbs()
+                              .maxCoeff(),
+                          1e-10);
+            EXPECT_NEAR(standard.getPredictedCostChange(), stabilized.getPredictedCostChange(),
+                        1e-9);
+            if (epsilon == 0.0)
+                EXPECT_LT(maxDifferenceToKKT(stabilized, *p), 1e-9);
         }
-        for (int k = 0; k <= 10; ++k) {
-            EXPECT_LT((standard.getCostToGoHessians()[k] - stabilized.getCostToGoHessians()[k])
-                          .cwiseAbs()
-                          .maxCoeff(),
-                      1e-9);
-            EXPECT_LT((standard.getCostToGoGradients()[k] - stabilized.getCostToGoGradients()[k])
-                          .cwiseAbs()
-                          .maxCoeff(),
-                      1e-9);
-        }
-        for (int k = 0; k < 10; ++k)
-            EXPECT_LT((standard.getSolutionControl()[k] - stabilized.getSolutionControl()[k])
-                          .cwiseAbs()
-                          .maxCoeff(),
-                      1e-10);
-        EXPECT_NEAR(standard.getPredictedCostChange(), stabilized.getPredictedCostChange(), 1e-9);
-        if (epsilon == 0.0)
-            EXPECT_LT(maxDifferenceToKKT(stabilized, *p), 1e-9);
-    }
 }
 
 TEST(GNRiccatiSolver, StabilizedRecursionKeepsSPositive) {

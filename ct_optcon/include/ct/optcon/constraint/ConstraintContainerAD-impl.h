@@ -154,27 +154,34 @@ std::string ConstraintContainerAD<N, M>::source(const std::string& name, bool te
 }
 
 template <int N, int M>
-void ConstraintContainerAD<N, M>::fillInputs(bool terminal) {
+const typename ConstraintContainerAD<N, M>::Traced& ConstraintContainerAD<N, M>::fillInputs(
+    bool terminal) {
     const int n = this->stateDim_, m = terminal ? 0 : this->controlDim_;
     for (int i = 0; i < n; ++i)
         in_[static_cast<std::size_t>(i)] = this->x_(i);
     for (int i = 0; i < m; ++i)
         in_[static_cast<std::size_t>(n + i)] = this->u_(i);
     in_[static_cast<std::size_t>(n + m)] = this->t_;
+    return *traced_[terminal ? 1 : 0];
+}
+
+template <int N, int M>
+bool ConstraintContainerAD<N, M>::runCompiled(Fn fn, const Traced& tr, double* out) {
+    if (!fn)
+        return false;
+    if (work_.size() < tr.workSize)  // a clone made before compileJIT
+        work_.resize(tr.workSize);
+    fn(in_.data(), out, work_.data());
+    return true;
 }
 
 template <int N, int M>
 void ConstraintContainerAD<N, M>::computeValues(bool terminal, Stack& s) {
     if (s.count() == 0)
         return;
-    const Traced& tr = *traced_[terminal ? 1 : 0];
-    fillInputs(terminal);
-    if (tr.values) {
-        if (work_.size() < tr.workSize)  // a clone made before compileJIT
-            work_.resize(tr.workSize);
-        tr.values(in_.data(), s.g.data(), work_.data());
+    const Traced& tr = fillInputs(terminal);
+    if (runCompiled(tr.values, tr, s.g.data()))
         return;
-    }
     tr.graph->evaluate(in_.data(), interpreted_);
     for (Eigen::Index k = 0; k < s.count(); ++k)
         s.g(k) = interpreted_[static_cast<std::size_t>(tr.valueNodes[static_cast<std::size_t>(k)])];
@@ -184,13 +191,8 @@ template <int N, int M>
 void ConstraintContainerAD<N, M>::computeJacobians(bool terminal, Stack& s) {
     if (s.count() == 0)
         return;
-    const Traced& tr = *traced_[terminal ? 1 : 0];
-    fillInputs(terminal);
-    if (tr.all) {
-        if (work_.size() < tr.workSize)
-            work_.resize(tr.workSize);
-        tr.all(in_.data(), out_.data(), work_.data());
-    } else {
+    const Traced& tr = fillInputs(terminal);
+    if (!runCompiled(tr.all, tr, out_.data())) {
         tr.graph->evaluate(in_.data(), interpreted_);
         for (std::size_t e = 0; e < tr.allNodes.size(); ++e)
             out_[e] = interpreted_[static_cast<std::size_t>(tr.allNodes[e])];

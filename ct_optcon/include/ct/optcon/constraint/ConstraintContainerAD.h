@@ -80,7 +80,10 @@ private:
     std::string emit(const Traced& tr, const std::string& name) const;
     void compile(Traced& tr, const std::string& name,
                  const core::codegen::JitSettings& settings) const;
-    void fillInputs(bool terminal);
+    //! Writes the inputs [x, u, t] (terminal: [x, t]) of the stack and returns its trace.
+    const Traced& fillInputs(bool terminal);
+    //! Runs fn (a stack's compiled values or all) into out; false if the stack is not compiled.
+    bool runCompiled(Fn fn, const Traced& tr, double* out);
 
     std::shared_ptr<Traced> traced_[2];
     std::vector<double> in_, out_, work_, interpreted_;

@@ -204,6 +204,12 @@ typename ConstraintContainerBase<N, M>::Stack& ConstraintContainerBase<N, M>::pr
     if (!pointSet_)
         throw ct::Error(std::string("ConstraintContainer::") + where +
                         ": no point set; call setCurrentStateAndControl first");
+    return initializedStack(terminal);
+}
+
+template <int N, int M>
+typename ConstraintContainerBase<N, M>::Stack& ConstraintContainerBase<N, M>::initializedStack(
+    bool terminal) {
     if (!initialized_)
         initialize();
     return terminal ? terminal_ : intermediate_;
@@ -276,67 +282,17 @@ void ConstraintContainerBase<N, M>::checkFiniteResult(const Stack& s, bool jacob
 }
 
 template <int N, int M>
-void ConstraintContainerBase<N, M>::sparsityPatternStateIntermediate(Eigen::VectorXi& rows,
-                                                                     Eigen::VectorXi& cols) {
-    if (!initialized_)
-        initialize();
-    rows = intermediate_.rowsX;
-    cols = intermediate_.colsX;
+void ConstraintContainerBase<N, M>::pattern(bool terminal, bool state, Eigen::VectorXi& rows,
+                                            Eigen::VectorXi& cols) {
+    const Stack& s = initializedStack(terminal);
+    rows = state ? s.rowsX : s.rowsU;
+    cols = state ? s.colsX : s.colsU;
 }
 
 template <int N, int M>
-void ConstraintContainerBase<N, M>::sparsityPatternStateTerminal(Eigen::VectorXi& rows,
-                                                                 Eigen::VectorXi& cols) {
-    if (!initialized_)
-        initialize();
-    rows = terminal_.rowsX;
-    cols = terminal_.colsX;
-}
-
-template <int N, int M>
-void ConstraintContainerBase<N, M>::sparsityPatternInputIntermediate(Eigen::VectorXi& rows,
-                                                                     Eigen::VectorXi& cols) {
-    if (!initialized_)
-        initialize();
-    rows = intermediate_.rowsU;
-    cols = intermediate_.colsU;
-}
-
-template <int N, int M>
-void ConstraintContainerBase<N, M>::sparsityPatternInputTerminal(Eigen::VectorXi& rows,
-                                                                 Eigen::VectorXi& cols) {
-    if (!initialized_)
-        initialize();
-    rows = terminal_.rowsU;
-    cols = terminal_.colsU;
-}
-
-template <int N, int M>
-size_t ConstraintContainerBase<N, M>::getJacobianStateNonZeroCountIntermediate() {
-    if (!initialized_)
-        initialize();
-    return static_cast<size_t>(intermediate_.rowsX.size());
-}
-
-template <int N, int M>
-size_t ConstraintContainerBase<N, M>::getJacobianStateNonZeroCountTerminal() {
-    if (!initialized_)
-        initialize();
-    return static_cast<size_t>(terminal_.rowsX.size());
-}
-
-template <int N, int M>
-size_t ConstraintContainerBase<N, M>::getJacobianInputNonZeroCountIntermediate() {
-    if (!initialized_)
-        initialize();
-    return static_cast<size_t>(intermediate_.rowsU.size());
-}
-
-template <int N, int M>
-size_t ConstraintContainerBase<N, M>::getJacobianInputNonZeroCountTerminal() {
-    if (!initialized_)
-        initialize();
-    return static_cast<size_t>(terminal_.rowsU.size());
+size_t ConstraintContainerBase<N, M>::nonZeros(bool terminal, bool state) {
+    const Stack& s = initializedStack(terminal);
+    return static_cast<size_t>((state ? s.rowsX : s.rowsU).size());
 }
 
 }  // namespace optcon

@@ -88,14 +88,23 @@ public:
     }
 
     //! Row and column of each structural non-zero of the stacked dg/dx.
-    void sparsityPatternStateIntermediate(Eigen::VectorXi& rows, Eigen::VectorXi& cols);
-    void sparsityPatternStateTerminal(Eigen::VectorXi& rows, Eigen::VectorXi& cols);
-    void sparsityPatternInputIntermediate(Eigen::VectorXi& rows, Eigen::VectorXi& cols);
-    void sparsityPatternInputTerminal(Eigen::VectorXi& rows, Eigen::VectorXi& cols);
-    size_t getJacobianStateNonZeroCountIntermediate();
-    size_t getJacobianStateNonZeroCountTerminal();
-    size_t getJacobianInputNonZeroCountIntermediate();
-    size_t getJacobianInputNonZeroCountTerminal();
+    void sparsityPatternStateIntermediate(Eigen::VectorXi& rows, Eigen::VectorXi& cols) {
+        pattern(false, true, rows, cols);
+    }
+    void sparsityPatternStateTerminal(Eigen::VectorXi& rows, Eigen::VectorXi& cols) {
+        pattern(true, true, rows, cols);
+    }
+    //! Row and column of each structural non-zero of the stacked dg/du (none for terminal).
+    void sparsityPatternInputIntermediate(Eigen::VectorXi& rows, Eigen::VectorXi& cols) {
+        pattern(false, false, rows, cols);
+    }
+    void sparsityPatternInputTerminal(Eigen::VectorXi& rows, Eigen::VectorXi& cols) {
+        pattern(true, false, rows, cols);
+    }
+    size_t getJacobianStateNonZeroCountIntermediate() { return nonZeros(false, true); }
+    size_t getJacobianStateNonZeroCountTerminal() { return nonZeros(true, true); }
+    size_t getJacobianInputNonZeroCountIntermediate() { return nonZeros(false, false); }
+    size_t getJacobianInputNonZeroCountTerminal() { return nonZeros(true, false); }
 
     const VectorXs& getLowerBoundsIntermediate() const { return intermediate_.lb; }
     const VectorXs& getUpperBoundsIntermediate() const { return intermediate_.ub; }
@@ -164,7 +173,11 @@ protected:
 
 private:
     void addConstraint(bool terminal, TermPtr constraint, bool verbose, const char* where);
+    //! The stack, after initialize() if that is due.
+    Stack& initializedStack(bool terminal);
     Stack& prepare(bool terminal, const char* where);
+    void pattern(bool terminal, bool state, Eigen::VectorXi& rows, Eigen::VectorXi& cols);
+    size_t nonZeros(bool terminal, bool state);
     const VectorXs& values(bool terminal, const char* where);
     const Stack& jacobians(bool terminal, const char* where);
     const Stack& violations(bool terminal);

@@ -30,6 +30,7 @@ void GNRiccatiSolver<N, M>::allocateWorkspace() {
     At_.setZero(n, n);
     Bt_.setZero(m, n);
     Lt_.setZero(n, m);
+    Acl_.setZero(n, n);
     w_.setZero(m);
     inverseWork_.assign(static_cast<std::size_t>(smallkernels::invertWorkSize(m)), 0.0);
     useSmallKernels_ = products_ == RiccatiProducts::SmallMatrixKernels ||
@@ -128,7 +129,9 @@ void GNRiccatiSolver<N, M>::backwardStage(int k) {
     if (!this->problem_ || k < 0 || k >= this->problem_->getNumberOfStages())
         throw ct::Error("GNRiccatiSolver::backwardStage: stage " + std::to_string(k) +
                         " is not a stage of the problem (call setProblem and beginBackwardPass)");
-    if (stabilized_)
+    if (stabilized_ && useSmallKernels_)
+        stabilizedStageWithKernels(k);
+    else if (stabilized_)
         stabilizedStage(k);
     else if (useSmallKernels_)
         stageWithSmallKernels(k);
@@ -231,7 +234,6 @@ void GNRiccatiSolver<N, M>::stabilizedStage(int k) {
     const auto& A = p.A_[i];
     const auto& B = p.B_[i];
     const auto& L = this->L_[i];
-    const auto& lv = this->lv_[i];
     // The cost-to-go of the policy du = lv + L dx term by term (the Joseph form):
     // S = Q + L'P + P'L + L'RL + (A + BL)'S'(A + BL), a sum of positive semidefinite parts, so
     // that an ill-conditioned H (interior-point barrier weights) cannot make S indefinite
@@ -247,26 +249,36 @@ void GNRiccatiSolver<N, M>::stabilizedStage(int k) {
     SA_.noalias() = L.transpose() * HL_;  // L'P + L'RL/2
     S += SA_;
     S += SA_.transpose();
-    // s = q + P'lv + L'(r + R lv + B'w) + A'w, w = s' + S'(b + B lv).
+    stabilizedStageVectors(k);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::stabilizedStageVectors(int k) {
+    // s = q + P'lv + L'(r + R lv + B'w) + A'w with w = s' + S'(b + B lv): the gradient of the
+    // policy's cost-to-go. g_, SB_, Sb_, H_ hold the stage's r + B'(s' + S'b), S'B, s' + S'b and
+    // R + B'S'B. r + R lv + B'w vanishes up to the regularisation; computed as written (not as
+    // g + H lv), it also carries the rounding error of lv, which keeps the interior-point
+    // corrections accurate when H is ill-conditioned.
+    const auto& p = *this->problem_;
+    const std::size_t i = static_cast<std::size_t>(k);
+    const auto& L = this->L_[i];
+    const auto& lv = this->lv_[i];
+    Hl_.noalias() = H_ * lv;
+    predictedChange_ += lv.dot(g_) + 0.5 * lv.dot(Hl_);
     wv_ = Sb_;
     wv_.noalias() += SB_ * lv;
     g_ = p.rv_[i];
     g_.noalias() += p.R_[i] * lv;
-    g_.noalias() += B.transpose() * wv_;
+    g_.noalias() += p.B_[i].transpose() * wv_;
     auto& s = sv_[i];
     s = p.qv_[i];
     s.noalias() += p.P_[i].transpose() * lv;
     s.noalias() += L.transpose() * g_;
-    s.noalias() += A.transpose() * wv_;
-    Hl_.noalias() = H_ * lv;
-    // The model change lv'(g + H lv / 2) with the g of the gains: r + B'(s' + S'b).
-    g_ = p.rv_[i];
-    g_.noalias() += B.transpose() * Sb_;
-    predictedChange_ += lv.dot(g_) + 0.5 * lv.dot(Hl_);
+    s.noalias() += p.A_[i].transpose() * wv_;
 }
 
 template <int N, int M>
-void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
+void GNRiccatiSolver<N, M>::stageGainsWithKernels(int k) {
     // The same recursion as stageWithEigen. The kernels multiply column-major operands as they
     // are (X Y), so A', B' and L' are copied once per stage (O(n^2) against the O(n^3) products),
     // and matrix-vector products are products with one column.
@@ -296,6 +308,47 @@ void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
     sk::multiply(m, n, m, negHinv, m, G_.data(), m, L.data(), m, false, false);
     sk::multiply(m, 1, m, negHinv, m, g_.data(), m, lv.data(), m, false, false);
     keepHessianShift(k);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::stabilizedStageWithKernels(int k) {
+    // stabilizedStage on the kernels: the Joseph form's extra products (A + BL, S'BL, L'(P + RL/2))
+    // are n^2 m each, against the n^3 of S'A and (A + BL)'S'(A + BL).
+    namespace sk = smallkernels;
+    stageGainsWithKernels(k);
+    const auto& p = *this->problem_;
+    const std::size_t i = static_cast<std::size_t>(k);
+    const auto& A = p.A_[i];
+    const auto& B = p.B_[i];
+    const auto& L = this->L_[i];
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
+    auto& S = S_[i];
+    sk::multiplyAdd(n, n, m, B.data(), n, L.data(), m, A.data(), n, Acl_.data(), n, false);
+    sk::multiply(n, n, m, SB_.data(), n, L.data(), m, SA_.data(), n, true, false);  // S'(A + BL)
+    sk::transpose(n, n, Acl_.data(), n, At_.data(), n);
+    sk::multiplyAdd(n, n, n, At_.data(), n, SA_.data(), n, p.Q_[i].data(), n, S.data(), n, true);
+    sk::multiply(m, n, m, p.R_[i].data(), m, L.data(), m, HL_.data(), m, false, false);
+    HL_ = p.P_[i] + 0.5 * HL_;  // P + RL/2
+    sk::transpose(m, n, L.data(), m, Lt_.data(), n);
+    sk::multiply(n, n, m, Lt_.data(), n, HL_.data(), m, Acl_.data(), n, false,
+                 false);  // L'(P+RL/2)
+    for (int c = 0; c < n; ++c)
+        for (int r = c; r < n; ++r)
+            S(r, c) += Acl_(r, c) + Acl_(c, r);
+    sk::mirrorLowerTriangle(n, S.data(), n);
+    stabilizedStageVectors(k);
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
+    namespace sk = smallkernels;
+    stageGainsWithKernels(k);
+    const auto& p = *this->problem_;
+    const std::size_t i = static_cast<std::size_t>(k);
+    const auto& A = p.A_[i];
+    const auto& L = this->L_[i];
+    const auto& lv = this->lv_[i];
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(L.rows());
 
     // S = Q + A'SA + L'(G + (H - Hreg) L), lower triangle, then mirrored (see stageWithEigen).
     auto& S = S_[i];
@@ -353,9 +406,9 @@ void GNRiccatiSolver<N, M>::backwardVectorPass() {
         auto& s = sv_[i];
         s = p.qv_[i];
         if (stabilized_) {
-            // As stabilizedStage: s = q + P'lv + L'(r + R lv + B'w) + A'w, w = s' + S'(b + B lv).
-            predictedChange_ += lv.dot(g_);
-            Hl_ = g_;  // g of the gains, for the model change below
+            // As stabilizedStageVectors: w = s' + S'(b + B lv), s = q + P'lv + L'(r + R lv + B'w)
+            // + A'w.
+            const double lvg = lv.dot(g_);
             Blv_.noalias() = p.B_[i] * lv;
             wv_.noalias() += S_[i + 1] * Blv_;
             g_ = p.rv_[i];
@@ -364,11 +417,10 @@ void GNRiccatiSolver<N, M>::backwardVectorPass() {
             s.noalias() += p.P_[i].transpose() * lv;
             s.noalias() += L.transpose() * g_;
             s.noalias() += p.A_[i].transpose() * wv_;
-            // lv'H lv = -lv'g + lv'(H - Hreg) lv.
-            double lHl = -lv.dot(Hl_);
+            // lv'(g + H lv / 2) = lv'g / 2 + lv'(H - Hreg) lv / 2 (Hreg lv = -g).
+            predictedChange_ += 0.5 * lvg;
             if (stageShifted_[i])
-                lHl += lv.dot(hessianShift_[i] * lv);
-            predictedChange_ += 0.5 * lHl;
+                predictedChange_ += 0.5 * lv.dot(hessianShift_[i] * lv);
             continue;
         }
         Hl_ = g_;

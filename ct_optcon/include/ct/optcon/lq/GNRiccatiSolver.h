@@ -42,12 +42,12 @@ public:
      */
     void setMatrixProducts(RiccatiProducts products);
     //! True when the backward pass of the current problem runs on the small-matrix kernels.
-    bool usesSmallMatrixKernels() const { return useSmallKernels_ && !stabilized_; }
+    bool usesSmallMatrixKernels() const { return useSmallKernels_; }
     /**
      * The stabilised recursion: S = Q + L'P + P'L + L'RL + (A + BL)'S'(A + BL), a sum of positive
      * semidefinite terms, instead of Q + A'S'A - G'H^-1 G, whose cancellation loses precision when
-     * H is ill-conditioned (the interior-point solver's barrier weights). About 1.5x the flops;
-     * Eigen products. The same solution in exact arithmetic.
+     * H is ill-conditioned (the interior-point solver's barrier weights). About 1.4x the flops, on
+     * the same products (kernels or Eigen). The same solution in exact arithmetic.
      */
     void setStabilizedRecursion(bool stabilized) { stabilized_ = stabilized; }
     bool usesStabilizedRecursion() const { return stabilized_; }
@@ -89,6 +89,9 @@ private:
     void stageGainsWithEigen(int k);  // H, G, g, L, lv of stage k
     void stageWithEigen(int k);
     void stabilizedStage(int k);
+    void stageGainsWithKernels(int k);
+    void stabilizedStageWithKernels(int k);
+    void stabilizedStageVectors(int k);  // s_k, the model change of the stabilised stage
     void stageWithSmallKernels(int k);
     void keepHessianShift(int k);  // H - Hreg of stage k, for backwardVectorPass
 
@@ -109,7 +112,7 @@ private:
     std::vector<ControlMatrixT> hessianShift_;  // H - Hreg where stageShifted_
     std::vector<char> stageShifted_;
     StateVectorT wv_, Blv_;
-    StateMatrixT At_;  // A', B', L' for the small-matrix kernels
+    StateMatrixT At_, Acl_;  // A' (or (A + BL)'), A + BL; with B', L' for the kernels
     FeedbackMatrixT Bt_;
     StateControlMatrixT Lt_;
     ControlVectorT w_;

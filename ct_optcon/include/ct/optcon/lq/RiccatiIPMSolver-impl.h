@@ -465,6 +465,7 @@ void RiccatiIPMSolver<N, M>::takeStep(double alpha) {
             pi_[i].noalias() += alpha * dpi_;
         }
     }
+    y_ += alpha * dy_;
     for (int side = 0; side < 2; ++side) {
         t_[side] += alpha * dt_[side];
         lam_[side] += alpha * dlam_[side];
@@ -474,7 +475,7 @@ void RiccatiIPMSolver<N, M>::takeStep(double alpha) {
 }
 
 template <int N, int M>
-void RiccatiIPMSolver<N, M>::computeResiduals() {
+void RiccatiIPMSolver<N, M>::computeLinearResiduals() {
     const auto& p = *this->problem_;
     const auto& dyn = *inner_;  // holds A and B while solve() runs
     const int n = p.stateDim(), m = p.controlDim(), K = p.getNumberOfStages();
@@ -482,7 +483,7 @@ void RiccatiIPMSolver<N, M>::computeResiduals() {
     const auto& u = this->u_sol_;
     // The bound multipliers enter the stationarity as -G'(lam_l - lam_u); gtmp_ holds the
     // general rows' differences. rx_, ru_ keep the stationarity residuals of every stage.
-    double stat = 0.0, eq = (x[0] - p.dx0_).cwiseAbs().maxCoeff(), ineq = 0.0, comp = 0.0;
+    double stat = 0.0, eq = (x[0] - p.dx0_).cwiseAbs().maxCoeff();
     if (n == 0)
         eq = 0.0;
     for (int k = 0; k <= K; ++k) {
@@ -525,6 +526,27 @@ void RiccatiIPMSolver<N, M>::computeResiduals() {
         if (k > 0 && n > 0)
             stat = std::max(stat, rx.cwiseAbs().maxCoeff());
     }
+    linearStationarity_ = stat;
+    residuals_.equality = eq;
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::scaleLinearResiduals(double factor) {
+    // The stationarity and dynamics residuals are linear in the iterate and the Newton step
+    // solves them exactly: a step of length alpha leaves (1 - alpha) of them (no matrix products).
+    for (auto& r : rx_)
+        r *= factor;
+    for (auto& r : ru_)
+        r *= factor;
+    for (auto& e : dynamicsResidual_)
+        e *= factor;
+    linearStationarity_ *= factor;
+    residuals_.equality *= factor;
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::computeRowResiduals() {
+    double stat = linearStationarity_, ineq = 0.0, comp = 0.0;
     for (int side = 0; side < 2; ++side) {
         const double sign = side == 0 ? 1.0 : -1.0;
         const Eigen::VectorXd& active = side == 0 ? hasLower_ : hasUpper_;
@@ -542,7 +564,6 @@ void RiccatiIPMSolver<N, M>::computeResiduals() {
         }
     }
     residuals_.stationarity = stat;
-    residuals_.equality = eq;
     residuals_.inequality = ineq;
     residuals_.complementarity = numPairs_ > 0 ? comp / numPairs_ : 0.0;
 }
@@ -550,7 +571,8 @@ void RiccatiIPMSolver<N, M>::computeResiduals() {
 template <int N, int M>
 bool RiccatiIPMSolver<N, M>::solveIterations(bool warm) {
     initializeIterate(warm);
-    computeResiduals();
+    computeLinearResiduals();
+    computeRowResiduals();
     const auto& s = settings_;
     auto converged = [&] {
         return residuals_.stationarity <= s.tolStationarity &&
@@ -559,7 +581,18 @@ bool RiccatiIPMSolver<N, M>::solveIterations(bool warm) {
     };
     iterations_ = 0;
     int stalled = 0;
-    while (!converged()) {
+    bool explicitResiduals = true;
+    while (true) {
+        if (converged()) {
+            if (explicitResiduals)
+                break;
+            // The tracked residuals say converged: confirm with the explicit ones (rounding
+            // drift), and go on from those if they disagree.
+            computeLinearResiduals();
+            computeRowResiduals();
+            explicitResiduals = true;
+            continue;
+        }
         if (iterations_ >= s.maxIterations) {
             status_ = IPMStatus::MAX_ITERATIONS;
             return false;
@@ -610,8 +643,9 @@ bool RiccatiIPMSolver<N, M>::solveIterations(bool warm) {
         const double alphaMax = maxStep();
         const double alpha = alphaMax >= 1.0 ? 1.0 : s.fractionToBoundary * alphaMax;
         takeStep(alpha);
-        rowValues();
-        computeResiduals();
+        scaleLinearResiduals(1.0 - alpha);
+        computeRowResiduals();
+        explicitResiduals = false;
         ++iterations_;
         if (s.verbose)
             std::cout << "RiccatiIPMSolver " << iterations_ << ": stat " << residuals_.stationarity

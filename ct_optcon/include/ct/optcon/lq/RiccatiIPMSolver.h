@@ -95,7 +95,9 @@ private:
     double maxStep() const;
     double complementarityAfter(double alpha) const;
     void takeStep(double alpha);
-    void computeResiduals();
+    void computeLinearResiduals();  // stationarity in x, u and the dynamics, explicitly
+    void scaleLinearResiduals(double factor);
+    void computeRowResiduals();  // bounds, complementarity, soft stationarity; residuals_
     bool solveIterations(bool warm);
     void computePolicy();
     [[noreturn]] void fail(IPMStatus status, const std::string& what);
@@ -126,6 +128,7 @@ private:
     bool haveSolution_ = false;
     IPMStatus status_ = IPMStatus::NOT_SOLVED;
     IPMResiduals residuals_;
+    double linearStationarity_ = 0.0;
     int iterations_ = 0;
 };
 

@@ -7,9 +7,8 @@
 #include <ct/core/systems/ControlledSystem.h>
 #include <ct/core/systems/LinearSystem.h>
 
-#include "../constraint/ConstraintChecks.h"
-#include "../constraint/ConstraintContainerBase.h"
 #include "../costfunction/CostFunctionQuadratic.h"
+#include "ProblemConstraints.h"
 
 namespace ct {
 namespace optcon {
@@ -22,12 +21,15 @@ namespace optcon {
  * It holds the nonlinear system, its linearisation (a numerical-difference SystemLinearizer when
  * none is given), the cost function and the constraint containers (null when none), and
  * validates them with verify(). The box containers must consist of box rows (one input or state
- * each, coefficient 1: ControlInputConstraint, StateConstraint), which solvers treat natively.
+ * each, coefficient 1: ControlInputConstraint, StateConstraint), which solvers treat natively;
+ * the constraint setters and getters are those of ProblemConstraints.
  * Usage: `ContinuousOptConProblem<2, 1> problem(3.0, x0, system, cost, linearizer);
  * problem.setInputBoxConstraints(inputBoxes);`
  */
 template <int STATE_DIM, int CONTROL_DIM>
-class ContinuousOptConProblem {
+class ContinuousOptConProblem
+    : public ProblemConstraints<ContinuousOptConProblem<STATE_DIM, CONTROL_DIM>, STATE_DIM,
+                                CONTROL_DIM> {
 public:
     using StateVectorT = Eigen::Matrix<double, STATE_DIM, 1>;
     using SystemPtr = std::shared_ptr<core::ControlledSystem<STATE_DIM, CONTROL_DIM>>;
@@ -37,7 +39,9 @@ public:
 
     ContinuousOptConProblem(double tf, const StateVectorT& x0, SystemPtr nonlinearSystem,
                             CostPtr costFunction, LinearPtr linearSystem = nullptr)
-        : tf_(tf),
+        : ProblemConstraints<ContinuousOptConProblem, STATE_DIM, CONTROL_DIM>(
+              "ContinuousOptConProblem"),
+          tf_(tf),
           x0_(x0),
           system_(std::move(nonlinearSystem)),
           linearSystem_(std::move(linearSystem)),
@@ -55,9 +59,7 @@ public:
                             ConstraintPtr generalConstraints = nullptr)
         : ContinuousOptConProblem(tf, x0, std::move(nonlinearSystem), std::move(costFunction),
                                   std::move(linearSystem)) {
-        setInputBoxConstraints(inputBoxConstraints);
-        setStateBoxConstraints(stateBoxConstraints);
-        setGeneralConstraints(generalConstraints);
+        this->setConstraints(inputBoxConstraints, stateBoxConstraints, generalConstraints);
     }
 
     //! Throws a ct::Error naming what is missing or inconsistent.
@@ -87,12 +89,7 @@ public:
         if (!os.str().empty())
             throw ct::Error(std::string(where) + ": " + os.str() + ", the system " +
                             std::to_string(n) + " and " + std::to_string(m));
-        if (inputBox_)
-            checkConstraintDims(*inputBox_, n, m, where, "the input box constraints");
-        if (stateBox_)
-            checkConstraintDims(*stateBox_, n, m, where, "the state box constraints");
-        if (general_)
-            checkConstraintDims(*general_, n, m, where, "the general constraints");
+        this->verifyConstraints(n, m);
     }
 
     double getTimeHorizon() const { return tf_; }
@@ -120,53 +117,16 @@ public:
         cost_ = c;
         verify();
     }
-    /**
-     * @brief Box constraints on inputs (null: none). Every row must bound one input with
-     * coefficient 1 and the container must have the system's dimensions; nothing changes if not.
-     */
-    void setInputBoxConstraints(const ConstraintPtr& constraints) {
-        checkConstraints(constraints, "setInputBoxConstraints", "the input box constraints");
-        if (constraints)
-            checkBoxConstraints(*constraints, true,
-                                "ContinuousOptConProblem::setInputBoxConstraints");
-        inputBox_ = constraints;
-    }
-    //! Box constraints on states (null: none); every row must bound one state with coefficient 1.
-    void setStateBoxConstraints(const ConstraintPtr& constraints) {
-        checkConstraints(constraints, "setStateBoxConstraints", "the state box constraints");
-        if (constraints)
-            checkBoxConstraints(*constraints, false,
-                                "ContinuousOptConProblem::setStateBoxConstraints");
-        stateBox_ = constraints;
-    }
-    //! General constraints lb <= g(x, u, t) <= ub (null: none).
-    void setGeneralConstraints(const ConstraintPtr& constraints) {
-        checkConstraints(constraints, "setGeneralConstraints", "the general constraints");
-        general_ = constraints;
-    }
-    const ConstraintPtr& getInputBoxConstraints() const { return inputBox_; }
-    const ConstraintPtr& getStateBoxConstraints() const { return stateBox_; }
-    const ConstraintPtr& getGeneralConstraints() const { return general_; }
-    bool hasInputBoxConstraints() const { return inputBox_ != nullptr; }
-    bool hasStateBoxConstraints() const { return stateBox_ != nullptr; }
-    bool hasGeneralConstraints() const { return general_ != nullptr; }
 
     int stateDim() const { return system_->stateDim(); }
     int controlDim() const { return system_->controlDim(); }
 
 private:
-    void checkConstraints(const ConstraintPtr& c, const char* setter, const char* which) const {
-        if (c)
-            checkConstraintDims(*c, system_->stateDim(), system_->controlDim(),
-                                std::string("ContinuousOptConProblem::") + setter, which);
-    }
-
     double tf_;
     StateVectorT x0_;
     SystemPtr system_;
     LinearPtr linearSystem_;
     CostPtr cost_;
-    ConstraintPtr inputBox_, stateBox_, general_;
 };
 
 //! The original toolbox's name for the continuous-time problem.

@@ -6,9 +6,8 @@
 #include <ct/core/systems/discrete/DiscreteControlledSystem.h>
 #include <ct/core/systems/discrete/DiscreteLinearSystem.h>
 
-#include "../constraint/ConstraintChecks.h"
-#include "../constraint/ConstraintContainerBase.h"
 #include "../costfunction/CostFunctionQuadratic.h"
+#include "ProblemConstraints.h"
 
 namespace ct {
 namespace optcon {
@@ -18,11 +17,14 @@ namespace optcon {
  * subject to x_{k+1} = f(x_k, u_k, k), x_0 = x0, and optionally to box constraints on inputs
  * and states and general constraints lb <= g(x_k, u_k, k) <= ub (containers, null when none).
  * Stage k is passed to the cost and the constraints as time k. The box containers must consist
- * of box rows (ControlInputConstraint, StateConstraint), which solvers treat natively.
+ * of box rows (ControlInputConstraint, StateConstraint), which solvers treat natively; the
+ * constraint setters and getters are those of ProblemConstraints.
  * Usage: `DiscreteOptConProblem<2, 1> problem(50, x0, discreteSystem, cost, discreteLinear);`
  */
 template <int STATE_DIM, int CONTROL_DIM>
-class DiscreteOptConProblem {
+class DiscreteOptConProblem
+    : public ProblemConstraints<DiscreteOptConProblem<STATE_DIM, CONTROL_DIM>, STATE_DIM,
+                                CONTROL_DIM> {
 public:
     using StateVectorT = Eigen::Matrix<double, STATE_DIM, 1>;
     using SystemPtr = std::shared_ptr<core::DiscreteControlledSystem<STATE_DIM, CONTROL_DIM>>;
@@ -32,7 +34,9 @@ public:
 
     DiscreteOptConProblem(int K, const StateVectorT& x0, SystemPtr nonlinearSystem,
                           CostPtr costFunction, LinearPtr linearSystem)
-        : K_(K),
+        : ProblemConstraints<DiscreteOptConProblem, STATE_DIM, CONTROL_DIM>(
+              "DiscreteOptConProblem"),
+          K_(K),
           x0_(x0),
           system_(std::move(nonlinearSystem)),
           linearSystem_(std::move(linearSystem)),
@@ -47,9 +51,7 @@ public:
                           ConstraintPtr generalConstraints = nullptr)
         : DiscreteOptConProblem(K, x0, std::move(nonlinearSystem), std::move(costFunction),
                                 std::move(linearSystem)) {
-        setInputBoxConstraints(inputBoxConstraints);
-        setStateBoxConstraints(stateBoxConstraints);
-        setGeneralConstraints(generalConstraints);
+        this->setConstraints(inputBoxConstraints, stateBoxConstraints, generalConstraints);
     }
 
     //! Throws a ct::Error naming what is missing or inconsistent.
@@ -75,12 +77,7 @@ public:
                << ", cost function " << cost_->stateDim() << "/" << cost_->controlDim();
             throw ct::Error(os.str());
         }
-        if (inputBox_)
-            checkConstraintDims(*inputBox_, n, m, where, "the input box constraints");
-        if (stateBox_)
-            checkConstraintDims(*stateBox_, n, m, where, "the state box constraints");
-        if (general_)
-            checkConstraintDims(*general_, n, m, where, "the general constraints");
+        this->verifyConstraints(n, m);
     }
 
     int getTimeHorizon() const { return K_; }
@@ -97,50 +94,12 @@ public:
     const LinearPtr& getLinearSystem() const { return linearSystem_; }
     const CostPtr& getCostFunction() const { return cost_; }
 
-    /**
-     * @brief Box constraints on inputs (null: none). Every row must bound one input with
-     * coefficient 1 and the container must have the system's dimensions; nothing changes if not.
-     */
-    void setInputBoxConstraints(const ConstraintPtr& constraints) {
-        checkConstraints(constraints, "setInputBoxConstraints", "the input box constraints");
-        if (constraints)
-            checkBoxConstraints(*constraints, true,
-                                "DiscreteOptConProblem::setInputBoxConstraints");
-        inputBox_ = constraints;
-    }
-    //! Box constraints on states (null: none); every row must bound one state with coefficient 1.
-    void setStateBoxConstraints(const ConstraintPtr& constraints) {
-        checkConstraints(constraints, "setStateBoxConstraints", "the state box constraints");
-        if (constraints)
-            checkBoxConstraints(*constraints, false,
-                                "DiscreteOptConProblem::setStateBoxConstraints");
-        stateBox_ = constraints;
-    }
-    //! General constraints lb <= g(x_k, u_k, k) <= ub (null: none).
-    void setGeneralConstraints(const ConstraintPtr& constraints) {
-        checkConstraints(constraints, "setGeneralConstraints", "the general constraints");
-        general_ = constraints;
-    }
-    const ConstraintPtr& getInputBoxConstraints() const { return inputBox_; }
-    const ConstraintPtr& getStateBoxConstraints() const { return stateBox_; }
-    const ConstraintPtr& getGeneralConstraints() const { return general_; }
-    bool hasInputBoxConstraints() const { return inputBox_ != nullptr; }
-    bool hasStateBoxConstraints() const { return stateBox_ != nullptr; }
-    bool hasGeneralConstraints() const { return general_ != nullptr; }
-
 private:
-    void checkConstraints(const ConstraintPtr& c, const char* setter, const char* which) const {
-        if (c)
-            checkConstraintDims(*c, system_->stateDim(), system_->controlDim(),
-                                std::string("DiscreteOptConProblem::") + setter, which);
-    }
-
     int K_;
     StateVectorT x0_;
     SystemPtr system_;
     LinearPtr linearSystem_;
     CostPtr cost_;
-    ConstraintPtr inputBox_, stateBox_, general_;
 };
 
 }  // namespace optcon

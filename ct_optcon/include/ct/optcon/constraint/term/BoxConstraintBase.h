@@ -1,6 +1,6 @@
 #pragma once
 
-#include "ConstraintBase.h"
+#include "AnalyticConstraintBase.h"
 
 namespace ct {
 namespace optcon {
@@ -15,45 +15,12 @@ namespace optcon {
  * Usage: derive and call `BoxConstraintBase(lb, ub, sparsity, n, m, onInputs, "MyBox")`.
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
-class BoxConstraintBase : public ConstraintBase<STATE_DIM, CONTROL_DIM, SCALAR> {
+class BoxConstraintBase
+    : public AnalyticConstraintBase<BoxConstraintBase<STATE_DIM, CONTROL_DIM, SCALAR>, STATE_DIM,
+                                    CONTROL_DIM, SCALAR, true> {
 public:
-    using Base = ConstraintBase<STATE_DIM, CONTROL_DIM, SCALAR>;
-    using typename Base::ControlVectorT;
-    using typename Base::MatrixXs;
-    using typename Base::StateVectorT;
-    using typename Base::TracedControl;
-    using typename Base::TracedState;
-    using typename Base::TracedVector;
+    using Base = AnalyticConstraintBase<BoxConstraintBase, STATE_DIM, CONTROL_DIM, SCALAR, true>;
     using typename Base::VectorXs;
-
-    typename Base::VectorXs evaluate(const StateVectorT& x, const ControlVectorT& u,
-                                     SCALAR) override {
-        VectorXs g(indices_.size());
-        compute(x, u, g);
-        return g;
-    }
-    void evaluateInto(const StateVectorT& x, const ControlVectorT& u, SCALAR,
-                      Eigen::Ref<VectorXs> g) override {
-        compute(x, u, g);
-    }
-    MatrixXs jacobianState(const StateVectorT& x, const ControlVectorT& u, SCALAR t) override {
-        MatrixXs J(indices_.size(), this->stateDim_);
-        jacobianStateInto(x, u, t, J);
-        return J;
-    }
-    MatrixXs jacobianInput(const StateVectorT& x, const ControlVectorT& u, SCALAR t) override {
-        MatrixXs J(indices_.size(), this->controlDim_);
-        jacobianInputInto(x, u, t, J);
-        return J;
-    }
-    void jacobianStateInto(const StateVectorT&, const ControlVectorT&, SCALAR,
-                           Eigen::Ref<MatrixXs> J) override {
-        selection(!onInputs_, J);
-    }
-    void jacobianInputInto(const StateVectorT&, const ControlVectorT&, SCALAR,
-                           Eigen::Ref<MatrixXs> J) override {
-        selection(onInputs_, J);
-    }
 
     size_t getNumNonZerosJacobianState() const override {
         return onInputs_ ? 0 : static_cast<size_t>(indices_.size());
@@ -67,14 +34,6 @@ public:
     void sparsityPatternInput(Eigen::VectorXi& rows, Eigen::VectorXi& cols) override {
         pattern(onInputs_, rows, cols);
     }
-
-    TracedVector evaluateTraced(const TracedState& x, const TracedControl& u,
-                                core::ADCGScalar) const override {
-        TracedVector g(indices_.size());
-        compute(x, u, g);
-        return g;
-    }
-    bool isTraceable() const override { return true; }
 
     //! The 0/1 selection vector over the states or the inputs.
     const Eigen::VectorXi& getSparsityVector() const { return sparsity_; }
@@ -129,16 +88,27 @@ protected:
     }
 
 private:
-    template <typename X, typename U, typename Out>
-    void compute(const X& x, const U& u, Out&& g) const {
+    friend Base;
+    // The traced value takes no coefficient, so it is traceable for every scalar.
+    template <typename T, typename X, typename U, typename Out>
+    void value(const X& x, const U& u, Out&& g) const {
         for (Eigen::Index k = 0; k < indices_.size(); ++k)
             g(k) = onInputs_ ? u(indices_(k)) : x(indices_(k));
     }
-    void selection(bool active, Eigen::Ref<MatrixXs> J) const {
-        J.setZero();
+    template <typename X, typename U, typename J>
+    void stateJacobian(const X&, const U&, J& jacobian) const {
+        selection(!onInputs_, jacobian);
+    }
+    template <typename X, typename U, typename J>
+    void inputJacobian(const X&, const U&, J& jacobian) const {
+        selection(onInputs_, jacobian);
+    }
+    template <typename J>
+    void selection(bool active, J& jacobian) const {
+        jacobian.setZero();
         if (active)
             for (Eigen::Index k = 0; k < indices_.size(); ++k)
-                J(k, indices_(k)) = SCALAR(1);
+                jacobian(k, indices_(k)) = SCALAR(1);
     }
     void pattern(bool active, Eigen::VectorXi& rows, Eigen::VectorXi& cols) const {
         if (!active) {

@@ -20,11 +20,12 @@ namespace optcon {
  * A term gives its value, its Jacobians dg/dx (k x n) and dg/du (k x m), their structural
  * non-zeros, and, for the code-generating ConstraintContainerAD, a value traced on
  * ct::core::ADCGScalar. The built-in terms write g once as a template on the scalar, use it for
- * the plain and the traced value, and give analytic Jacobians and exact sparsity patterns. A
- * user's term must give evaluate(); its Jacobians then default to central differences and its
- * pattern to dense. The `...Into` variants write into a caller's buffer: the containers use them
- * so that an evaluation allocates nothing. Bounds are checked when set: NaN, lb > ub, lb = +inf
- * or ub = -inf throw a ct::Error naming the term, the index and both values.
+ * the plain and the traced value, and give analytic Jacobians and exact sparsity patterns
+ * (AnalyticConstraintBase). A user's term must give evaluate(); its Jacobians then default to
+ * central differences and its pattern to dense. The `...Into` variants write into a caller's
+ * buffer: the containers use them so that an evaluation allocates nothing. Bounds are checked
+ * when set: NaN, lb > ub, lb = +inf or ub = -inf throw a ct::Error naming the term, the index
+ * and both values.
  * Usage: `constraints.addIntermediateConstraint(std::make_shared<ControlInputConstraint<2, 1>>(
  * u_lb, u_ub), false);`
  */
@@ -70,33 +71,13 @@ public:
 
     //! dg/dx, k x n. Default: central differences of evaluate() (built-in terms are analytic).
     virtual MatrixXs jacobianState(const StateVectorT& x, const ControlVectorT& u, SCALAR t) {
-        MatrixXs J(getConstraintSize(), stateDim_);
-        StateVectorT xp = x;
-        for (int i = 0; i < stateDim_; ++i) {
-            const SCALAR h = step(x(i));
-            xp(i) = x(i) + h;
-            const VectorXs gp = evaluate(xp, u, t);
-            xp(i) = x(i) - h;
-            const VectorXs gm = evaluate(xp, u, t);
-            xp(i) = x(i);
-            J.col(i) = (gp - gm) / (SCALAR(2) * h);
-        }
-        return J;
+        return centralDifferences(x, stateDim_,
+                                  [&](const StateVectorT& xp) { return evaluate(xp, u, t); });
     }
     //! dg/du, k x m. Default: central differences of evaluate() (built-in terms are analytic).
     virtual MatrixXs jacobianInput(const StateVectorT& x, const ControlVectorT& u, SCALAR t) {
-        MatrixXs J(getConstraintSize(), controlDim_);
-        ControlVectorT up = u;
-        for (int i = 0; i < controlDim_; ++i) {
-            const SCALAR h = step(u(i));
-            up(i) = u(i) + h;
-            const VectorXs gp = evaluate(x, up, t);
-            up(i) = u(i) - h;
-            const VectorXs gm = evaluate(x, up, t);
-            up(i) = u(i);
-            J.col(i) = (gp - gm) / (SCALAR(2) * h);
-        }
-        return J;
+        return centralDifferences(u, controlDim_,
+                                  [&](const ControlVectorT& up) { return evaluate(x, up, t); });
     }
     //! Writes dg/dx into J (k x n). Default: a copy of jacobianState().
     virtual void jacobianStateInto(const StateVectorT& x, const ControlVectorT& u, SCALAR t,
@@ -222,6 +203,22 @@ protected:
     std::string name_;
 
 private:
+    //! d g / d v by central differences over the first dim entries of v, g(v) giving k values.
+    template <typename V, typename G>
+    MatrixXs centralDifferences(const V& v, int dim, G&& g) const {
+        MatrixXs J(getConstraintSize(), dim);
+        V vp = v;
+        for (int i = 0; i < dim; ++i) {
+            const SCALAR h = step(v(i));
+            vp(i) = v(i) + h;
+            const VectorXs gp = g(vp);
+            vp(i) = v(i) - h;
+            const VectorXs gm = g(vp);
+            vp(i) = v(i);
+            J.col(i) = (gp - gm) / (SCALAR(2) * h);
+        }
+        return J;
+    }
     static SCALAR step(const SCALAR& v) {
         using std::abs;
         using std::cbrt;

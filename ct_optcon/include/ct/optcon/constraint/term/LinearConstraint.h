@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "ConstraintBase.h"
+#include "AnalyticConstraintBase.h"
 
 namespace ct {
 namespace optcon {
@@ -14,15 +14,12 @@ namespace optcon {
  * only those products. Usage: `auto c = std::make_shared<LinearConstraint<4, 2>>(C, D, lb, ub);`
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
-class LinearConstraint : public ConstraintBase<STATE_DIM, CONTROL_DIM, SCALAR> {
+class LinearConstraint
+    : public AnalyticConstraintBase<LinearConstraint<STATE_DIM, CONTROL_DIM, SCALAR>, STATE_DIM,
+                                    CONTROL_DIM, SCALAR> {
 public:
-    using Base = ConstraintBase<STATE_DIM, CONTROL_DIM, SCALAR>;
-    using typename Base::ControlVectorT;
+    using Base = AnalyticConstraintBase<LinearConstraint, STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::MatrixXs;
-    using typename Base::StateVectorT;
-    using typename Base::TracedControl;
-    using typename Base::TracedState;
-    using typename Base::TracedVector;
     using typename Base::VectorXs;
 
     //! C has n columns and D m; C, D, lb and ub have one row per constraint; C, D finite.
@@ -36,30 +33,6 @@ public:
     }
     LinearConstraint* clone() const override { return new LinearConstraint(*this); }
 
-    VectorXs evaluate(const StateVectorT& x, const ControlVectorT& u, SCALAR) override {
-        VectorXs g(C_.rows());
-        compute<SCALAR>(x, u, g);
-        return g;
-    }
-    void evaluateInto(const StateVectorT& x, const ControlVectorT& u, SCALAR,
-                      Eigen::Ref<VectorXs> g) override {
-        compute<SCALAR>(x, u, g);
-    }
-    MatrixXs jacobianState(const StateVectorT&, const ControlVectorT&, SCALAR) override {
-        return C_;
-    }
-    MatrixXs jacobianInput(const StateVectorT&, const ControlVectorT&, SCALAR) override {
-        return D_;
-    }
-    void jacobianStateInto(const StateVectorT&, const ControlVectorT&, SCALAR,
-                           Eigen::Ref<MatrixXs> J) override {
-        J = C_;
-    }
-    void jacobianInputInto(const StateVectorT&, const ControlVectorT&, SCALAR,
-                           Eigen::Ref<MatrixXs> J) override {
-        J = D_;
-    }
-
     size_t getNumNonZerosJacobianState() const override { return cCols_.size(); }
     size_t getNumNonZerosJacobianInput() const override { return dCols_.size(); }
     void sparsityPatternState(Eigen::VectorXi& rows, Eigen::VectorXi& cols) override {
@@ -69,20 +42,11 @@ public:
         pattern(dRowStart_, dCols_, rows, cols);
     }
 
-    TracedVector evaluateTraced(const TracedState& x, const TracedControl& u,
-                                core::ADCGScalar) const override {
-        if constexpr (!Base::kTraceableScalar)
-            return Base::evaluateTraced(x, u, core::ADCGScalar(0.0));
-        TracedVector g(C_.rows());
-        compute<core::ADCGScalar>(x, u, g);
-        return g;
-    }
-    bool isTraceable() const override { return Base::kTraceableScalar; }
-
     const MatrixXs& C() const { return C_; }
     const MatrixXs& D() const { return D_; }
 
 private:
+    friend Base;
     static int checkedDims(const MatrixXs& C, const MatrixXs& D, const VectorXs& lb,
                            const VectorXs& ub) {
         const char* where = "LinearConstraint";
@@ -131,7 +95,7 @@ private:
             }
     }
     template <typename T, typename X, typename U, typename Out>
-    void compute(const X& x, const U& u, Out&& g) const {
+    void value(const X& x, const U& u, Out&& g) const {
         for (std::size_t i = 0; i + 1 < cRowStart_.size(); ++i) {
             T sum(0.0);
             for (int e = cRowStart_[i]; e < cRowStart_[i + 1]; ++e) {
@@ -144,6 +108,14 @@ private:
             }
             g(static_cast<Eigen::Index>(i)) = sum;
         }
+    }
+    template <typename X, typename U, typename J>
+    void stateJacobian(const X&, const U&, J& jacobian) const {
+        jacobian = C_;
+    }
+    template <typename X, typename U, typename J>
+    void inputJacobian(const X&, const U&, J& jacobian) const {
+        jacobian = D_;
     }
 
     MatrixXs C_, D_;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "ConstraintBase.h"
+#include "AnalyticConstraintBase.h"
 
 namespace ct {
 namespace optcon {
@@ -17,15 +17,11 @@ namespace optcon {
  * 0.3, M_PI / 6);`
  */
 template <int STATE_DIM, int CONTROL_DIM, typename SCALAR = double>
-class ObstacleConstraint : public ConstraintBase<STATE_DIM, CONTROL_DIM, SCALAR> {
+class ObstacleConstraint
+    : public AnalyticConstraintBase<ObstacleConstraint<STATE_DIM, CONTROL_DIM, SCALAR>, STATE_DIM,
+                                    CONTROL_DIM, SCALAR> {
 public:
-    using Base = ConstraintBase<STATE_DIM, CONTROL_DIM, SCALAR>;
-    using typename Base::ControlVectorT;
-    using typename Base::MatrixXs;
-    using typename Base::StateVectorT;
-    using typename Base::TracedControl;
-    using typename Base::TracedState;
-    using typename Base::TracedVector;
+    using Base = AnalyticConstraintBase<ObstacleConstraint, STATE_DIM, CONTROL_DIM, SCALAR>;
     using typename Base::VectorXs;
     using PointT = Eigen::Matrix<SCALAR, 2, 1>;
 
@@ -65,37 +61,6 @@ public:
     }
     ObstacleConstraint* clone() const override { return new ObstacleConstraint(*this); }
 
-    VectorXs evaluate(const StateVectorT& x, const ControlVectorT& u, SCALAR) override {
-        VectorXs g(1);
-        compute<SCALAR>(x, u, g);
-        return g;
-    }
-    void evaluateInto(const StateVectorT& x, const ControlVectorT& u, SCALAR,
-                      Eigen::Ref<VectorXs> g) override {
-        compute<SCALAR>(x, u, g);
-    }
-    MatrixXs jacobianState(const StateVectorT& x, const ControlVectorT& u, SCALAR t) override {
-        MatrixXs J(1, this->stateDim_);
-        jacobianStateInto(x, u, t, J);
-        return J;
-    }
-    MatrixXs jacobianInput(const StateVectorT&, const ControlVectorT&, SCALAR) override {
-        return MatrixXs::Zero(1, this->controlDim_);
-    }
-    void jacobianStateInto(const StateVectorT& x, const ControlVectorT&, SCALAR,
-                           Eigen::Ref<MatrixXs> J) override {
-        const SCALAR dx = x(ix_) - centre_(0), dy = x(iy_) - centre_(1);
-        const SCALAR e1 = SCALAR(2) * (cos_ * dx + sin_ * dy) / (a_ * a_);
-        const SCALAR e2 = SCALAR(2) * (-sin_ * dx + cos_ * dy) / (b_ * b_);
-        J.setZero();
-        J(0, ix_) = cos_ * e1 - sin_ * e2;
-        J(0, iy_) = sin_ * e1 + cos_ * e2;
-    }
-    void jacobianInputInto(const StateVectorT&, const ControlVectorT&, SCALAR,
-                           Eigen::Ref<MatrixXs> J) override {
-        J.setZero();
-    }
-
     size_t getNumNonZerosJacobianState() const override { return 2; }
     size_t getNumNonZerosJacobianInput() const override { return 0; }
     void sparsityPatternState(Eigen::VectorXi& rows, Eigen::VectorXi& cols) override {
@@ -108,16 +73,6 @@ public:
         cols.resize(0);
     }
 
-    TracedVector evaluateTraced(const TracedState& x, const TracedControl& u,
-                                core::ADCGScalar) const override {
-        if constexpr (!Base::kTraceableScalar)
-            return Base::evaluateTraced(x, u, core::ADCGScalar(0.0));
-        TracedVector g(1);
-        compute<core::ADCGScalar>(x, u, g);
-        return g;
-    }
-    bool isTraceable() const override { return Base::kTraceableScalar; }
-
     int ix() const { return ix_; }
     int iy() const { return iy_; }
     const PointT& centre() const { return centre_; }
@@ -126,13 +81,28 @@ public:
     SCALAR angle() const { return angle_; }
 
 private:
+    friend Base;
     template <typename T, typename X, typename U, typename Out>
-    void compute(const X& x, const U&, Out&& g) const {
+    void value(const X& x, const U&, Out&& g) const {
         auto c = [](const SCALAR& v) { return Base::template lift<T>(v); };
         const T dx = x(ix_) - c(centre_(0)), dy = x(iy_) - c(centre_(1));
         const T d1 = c(cos_) * dx + c(sin_) * dy;
         const T d2 = c(-sin_) * dx + c(cos_) * dy;
         g(0) = d1 * d1 * c(SCALAR(1) / (a_ * a_)) + d2 * d2 * c(SCALAR(1) / (b_ * b_));
+    }
+    // dg/dp = 2 R(theta) (d_1 / a^2, d_2 / b^2)'.
+    template <typename X, typename U, typename J>
+    void stateJacobian(const X& x, const U&, J& jacobian) const {
+        const SCALAR dx = x(ix_) - centre_(0), dy = x(iy_) - centre_(1);
+        const SCALAR e1 = SCALAR(2) * (cos_ * dx + sin_ * dy) / (a_ * a_);
+        const SCALAR e2 = SCALAR(2) * (-sin_ * dx + cos_ * dy) / (b_ * b_);
+        jacobian.setZero();
+        jacobian(0, ix_) = cos_ * e1 - sin_ * e2;
+        jacobian(0, iy_) = sin_ * e1 + cos_ * e2;
+    }
+    template <typename X, typename U, typename J>
+    void inputJacobian(const X&, const U&, J& jacobian) const {
+        jacobian.setZero();
     }
 
     int ix_, iy_;
