@@ -17,6 +17,8 @@ set(OPTCON_TESTS
   nloc/ChangeProblemTest
   nloc/UnstableSystemTest
   nloc/LQSolverInterfaceTest
+  nloc/MeritWeightTest
+  nloc/LineSearchTest
   mpc/MpcTest
   mpc/MpcQuadrotorTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.

@@ -1,4 +1,4 @@
-#include <ct/optcon/nloc/NLOptConSolver.h>
+#include <ct/optcon/nloc/SolverStatus.h>
 
 namespace ct {
 namespace optcon {

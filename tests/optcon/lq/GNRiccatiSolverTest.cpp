@@ -305,7 +305,7 @@ TEST(GNRiccatiSolver, StabilizedRecursionEqualsStandard) {
     std::vector<RiccatiProducts> products{RiccatiProducts::Eigen};
     if (smallkernels::available())
         products.push_back(RiccatiProducts::SmallMatrixKernels);
-    for (RiccatiProducts product : products)
+    for (RiccatiProducts product : products) {
         for (double epsilon : {0.0, 0.4}) {
             auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(10, 14, 5, 77u);
             RiccatiRegularization reg;
@@ -339,6 +339,7 @@ TEST(GNRiccatiSolver, StabilizedRecursionEqualsStandard) {
             if (epsilon == 0.0)
                 EXPECT_LT(maxDifferenceToKKT(stabilized, *p), 1e-9);
         }
+    }
 }
 
 TEST(GNRiccatiSolver, StabilizedRecursionKeepsSPositive) {

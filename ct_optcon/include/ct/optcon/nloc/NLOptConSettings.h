@@ -9,7 +9,8 @@ namespace ct {
 namespace optcon {
 
 /**
- * @brief Line search on the merit function J + rho * sum_k ||d_k||_1 (d_k the shot defects):
+ * @brief Line search on the merit function J + rho * sum_k ||d_k||_1 (d_k the shot defects, rho
+ * chosen by the solver, see NLOptConSettings::meritFunctionRho):
  * try alpha_0, alpha_0 n_alpha, alpha_0 n_alpha^2, ... at most maxIterations times.
  *
  * NONE takes the full step; SIMPLE accepts any decrease; ARMIJO accepts
@@ -55,7 +56,9 @@ struct NLOptConSettings {
     int max_iterations = 100;
     double min_cost_improvement = 1e-4;  //!< converged when the merit changes by less
     double maxDefectSum = 1e-5;          //!< ... and the defects sum to less
-    double meritFunctionRho = 0.0;       //!< weight of the defects in the merit function
+    //! The floor of the merit weight rho on the defects: the solver raises rho at each iteration
+    //! to the exact-penalty bound of its LQ step (MeritFunction), never below this value.
+    double meritFunctionRho = 0.0;
     int nThreads = 1;
     //! With nThreads > 1: the Riccati backward pass runs behind the parallel linearisation
     //! (stage by stage as they are ready) instead of after it. Same result, less time.

@@ -1,46 +1,30 @@
 #pragma once
 
-#include <atomic>
-
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <ct/core/control/ConstantController.h>
 #include <ct/core/control/StateFeedbackController.h>
-#include <ct/core/integration/Integrator.h>
-#include <ct/core/sensitivity/SensitivityApproximation.h>
-#include <ct/core/sensitivity/SensitivityIntegrator.h>
 #include <ct/core/types/ControlTrajectory.h>
 #include <ct/core/types/StateTrajectory.h>
 
 #include "../lq/GNRiccatiSolver.h"
 #include "../problem/ContinuousOptConProblem.h"
+#include "ConvergenceCheck.h"
+#include "IterationLog.h"
+#include "LQStepModel.h"
+#include "LQSubproblem.h"
+#include "LineSearch.h"
+#include "MeritFunction.h"
 #include "NLOptConSettings.h"
 #include "ParallelFor.h"
+#include "ShootingIterate.h"
+#include "ShotRollout.h"
+#include "SolverStatus.h"
+#include "StageEvaluator.h"
 
 namespace ct {
 namespace optcon {
-
-//! The outcome of NLOptConSolver::solve() or of the last iteration.
-enum class SolverStatus {
-    NOT_STARTED,
-    ITERATING,  //!< the last iteration improved; more may help
-    CONVERGED,
-    MAX_ITERATIONS,
-    LINE_SEARCH_FAILED,
-    DIVERGED,   //!< the LQ subproblem failed (for example an indefinite Hessian)
-    NON_FINITE  //!< the rollouts or the LQ step gave non-finite numbers
-};
-std::string toString(SolverStatus status);
-
-//! What one iteration did and how long each phase took (seconds).
-struct IterationRecord {
-    int iteration = 0;
-    double cost = 0.0, merit = 0.0, defectNorm = 0.0, alpha = 0.0;
-    int lineSearchSteps = 0;
-    double timeRollout = 0.0, timeLinearization = 0.0, timeLQSolve = 0.0, timeLineSearch = 0.0;
-};
 
 /**
  * @brief The Gauss-Newton shooting family for min dt sum_k L(x_k, u_k, t_k) + Phi(x_K) s.t.
@@ -54,8 +38,13 @@ struct IterationRecord {
  * u_k += alpha lv_k + L_k (x_new_k - x_k), the states inside a shot by rollout. With one shot this
  * is iLQR's closed-loop forward pass; with one stage per shot it is GNMS. alpha comes from a line
  * search on the merit J + rho sum ||d_k||_1. Nothing is allocated inside an iteration.
- * Usage: `NLOptConSolver<2, 1> solver(problem, settings); solver.setInitialGuess(policy);
- * solver.solve(); auto policy = solver.getSolution();`
+ *
+ * The solver is a few parts with one job each: StageEvaluator (one thread's stage map, Jacobians
+ * and cost expansion), ShotRollout (the shots of an iterate under a policy, for the initial guess,
+ * the line-search candidates and the warm start), LQSubproblem (the LQOCProblem, its LQOCSolver,
+ * the step and its cost model lqStepModel), MeritFunction (phi = J + rho ||c||_1 and its weight),
+ * LineSearch, ConvergenceCheck and IterationLog. Usage: `NLOptConSolver<2, 1> solver(problem,
+ * settings); solver.setInitialGuess(policy); solver.solve(); auto policy = solver.getSolution();`
  */
 template <int STATE_DIM, int CONTROL_DIM>
 class NLOptConSolver {
@@ -109,16 +98,19 @@ public:
     const PolicyT& getSolution();
     core::StateTrajectory<STATE_DIM> getStateTrajectory() const;
     core::ControlTrajectory<CONTROL_DIM> getControlTrajectory() const;
-    const StateArrayT& getStates() const { return x_; }
-    const ControlArrayT& getControls() const { return u_; }
+    const StateArrayT& getStates() const { return iterate_.x; }
+    const ControlArrayT& getControls() const { return iterate_.u; }
     //! J = dt sum_k L(x_k, u_k, t_k) + Phi(x_K) of the current iterate.
-    double getCost() const { return cost_; }
-    double getMerit() const { return cost_ + settings_.meritFunctionRho * defectNorm_; }
+    double getCost() const { return iterate_.cost; }
+    //! J + rho sum_k ||d_k||_1 of the current iterate, with the current merit weight rho.
+    double getMerit() const { return merit_.value(iterate_.meritTerms()); }
+    //! The weight rho of the defects in the merit function.
+    double getMeritWeight() const { return merit_.weight(); }
     //! sum_k ||d_k||_1 over the shot defects.
-    double getDefectNorm() const { return defectNorm_; }
+    double getDefectNorm() const { return iterate_.defectNorm; }
     SolverStatus getStatus() const { return status_; }
     const std::string& getLastError() const { return lastError_; }
-    const std::vector<IterationRecord>& getIterationRecords() const { return records_; }
+    const std::vector<IterationRecord>& getIterationRecords() const { return log_.records(); }
     int getNumStages() const { return K_; }
     //! The per-iteration table that printSummary prints.
     std::string summary() const;
@@ -146,55 +138,44 @@ public:
      */
     void setLQSolver(const std::shared_ptr<LQOCSolver<STATE_DIM, CONTROL_DIM>>& lqSolver);
     const std::shared_ptr<LQOCSolver<STATE_DIM, CONTROL_DIM>>& getLQSolver() const {
-        return lqSolver_;
+        return lq_.solver();
     }
 
 private:
-    struct Worker;  // per-thread clones of system, integrator, linearisation and cost
+    using EvaluatorT = StageEvaluator<STATE_DIM, CONTROL_DIM>;
+    using IterateT = ShootingIterate<STATE_DIM, CONTROL_DIM>;
 
     void build();
-    void propagate(Worker& w, int k, const StateVectorT& x, const ControlVectorT& u,
-                   StateVectorT& xNext);
-    void linearizeStage(Worker& w, int k);
-    //! With more than one thread: the backward pass runs behind the parallel linearisation.
-    void prepareIterationPipelined();
-    double stageCost(Worker& w, int k, const StateVectorT& x, const ControlVectorT& u);
-    double finalCost(Worker& w, const StateVectorT& x);
+    void linearizeStage(EvaluatorT& e, int k);
     // Rolls out every shot of the candidate for step alpha (alpha = 0 with zero steps gives the
-    // current iterate); writes xc_, uc_, dc_ and returns false if anything was not finite.
+    // current iterate) into candidate_ and sums it up; false if anything was not finite.
     bool rolloutCandidate(double alpha, bool useStep);
-    double candidateCostAndDefects(double& defectNorm) const;
-    bool isShotStart(int k) const { return k < K_ && k % shotLength_ == 0; }
-    void acceptCandidate();
+    void acceptCandidate() { iterate_.swap(candidate_); }
+    //! A new iterate (setInitialGuess, shiftIterate): the merit weight and the log start afresh.
+    void restart();
     void record();
     //! K = tf / dt, after checking that it is a positive integer and the integrator fits.
     static int checkSettingsFit(double tf, const NLOptConSettings& settings);
-    bool checkConvergence(double meritBefore, double meritAfter);
 
     ProblemT problem_;
     NLOptConSettings settings_;
-    int K_ = 0, shotLength_ = 1;
-    std::vector<std::unique_ptr<Worker>> workers_;
+    int K_ = 0;
+    std::vector<std::unique_ptr<EvaluatorT>> workers_;  // one per thread
     std::unique_ptr<ParallelFor> pool_;
+    ShotRollout<STATE_DIM, CONTROL_DIM> rollout_;
 
-    // The iterate and its defects; candidates of the line search.
-    StateArrayT x_, xc_;
-    ControlArrayT u_, uc_;
-    StateArrayT d_, dc_;
-    std::vector<double> stageCost_, stageCostC_;
-    double cost_ = 0.0, defectNorm_ = 0.0;
+    IterateT iterate_, candidate_;  // the iterate and the line search's candidate
+    MeritFunction merit_;
     double costTimeOffset_ = 0.0;
     bool initialized_ = false, prepared_ = false;
 
-    std::shared_ptr<LQOCProblem<STATE_DIM, CONTROL_DIM>> lq_;
-    std::vector<std::atomic<int>> stageReady_;  // stage k of lq_ linearised (pipelined prepare)
-    std::shared_ptr<LQOCSolver<STATE_DIM, CONTROL_DIM>> lqSolver_;  // GNRiccatiSolver by default
+    LQSubproblem<STATE_DIM, CONTROL_DIM> lq_;
 
     PolicyT policy_;
     FeedbackArrayT gains_;  // the Riccati gains as the policy's array
     SolverStatus status_ = SolverStatus::NOT_STARTED;
     std::string lastError_;
-    std::vector<IterationRecord> records_;
+    IterationLog log_;
     IterationRecord current_;
     int iteration_ = 0;
 };
