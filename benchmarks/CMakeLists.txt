@@ -12,6 +12,7 @@ endfunction()
 ct_add_benchmark(bench_integrators core/IntegratorBenchmark.cpp LIBS ct::core)
 ct_add_benchmark(bench_derivatives core/DerivativesBenchmark.cpp LIBS ct::core)
 ct_add_benchmark(bench_riccati optcon/RiccatiBenchmark.cpp LIBS ct::optcon)
+ct_add_benchmark(bench_riccati_ipm optcon/RiccatiIPMBenchmark.cpp LIBS ct::optcon)
 # The solver instantiations shared with the tests (built here when the tests are off).
 if(NOT TARGET ct_optcon_test_support)
   add_library(ct_optcon_test_support STATIC

@@ -7,6 +7,7 @@ set(OPTCON_TESTS
   lq/GNRiccatiSolverTest
   lq/SmallMatrixKernelsTest
   lq/RiccatiIPMSolverTest
+  lq/RiccatiIPMNoAllocationTest
   nloc/NLOptConSolverTest
   nloc/LQConvergenceTest
   nloc/NLOptConSettingsTest
@@ -19,6 +20,7 @@ set(OPTCON_TESTS
   nloc/LQSolverInterfaceTest
   nloc/MeritWeightTest
   nloc/LineSearchTest
+  nloc/ConstrainedSolverTest
   mpc/MpcTest
   mpc/MpcQuadrotorTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.

@@ -82,6 +82,18 @@ void LineSearchSettings::validate() const {
         throw ct::Error("LineSearchSettings: " + os.str());
 }
 
+std::string toString(NLOptConSettings::LQOCP_SOLVER solver) {
+    switch (solver) {
+        case NLOptConSettings::GNRICCATI_SOLVER:
+            return "GNRICCATI_SOLVER";
+        case NLOptConSettings::HPIPM_SOLVER:
+            return "HPIPM_SOLVER";
+        case NLOptConSettings::IPM_SOLVER:
+            return "IPM_SOLVER";
+    }
+    return "unknown";
+}
+
 void NLOptConSettings::validate() const {
     std::ostringstream os;
     if (nlocp_algorithm != GNMS && nlocp_algorithm != ILQR)
@@ -102,11 +114,21 @@ void NLOptConSettings::validate() const {
         os << "maxDefectSum must be >= 0, got " << maxDefectSum;
     else if (!(meritFunctionRho >= 0.0) || !std::isfinite(meritFunctionRho))
         os << "meritFunctionRho must be finite and >= 0, got " << meritFunctionRho;
+    else if (!(maxConstraintViolation >= 0.0))
+        os << "maxConstraintViolation must be >= 0, got " << maxConstraintViolation;
+    else if (lqocp_solver != GNRICCATI_SOLVER && lqocp_solver != HPIPM_SOLVER &&
+             lqocp_solver != IPM_SOLVER)
+        os << "unknown lqocp_solver " << static_cast<int>(lqocp_solver);
     else if (nThreads < 1)
         os << "nThreads must be >= 1, got " << nThreads;
     if (!os.str().empty())
         throw ct::Error("NLOptConSettings: " + os.str());
     lineSearchSettings.validate();
+    try {
+        lqoc_solver_settings.ipmSettings().validate();
+    } catch (const ct::Error& e) {
+        throw ct::Error(std::string("NLOptConSettings: lqoc_solver_settings: ") + e.what());
+    }
 }
 
 void NLOptConSettings::load(const std::string& filename, bool verbose, const std::string& ns) {
@@ -135,6 +157,9 @@ void NLOptConSettings::load(const std::string& filename, bool verbose, const std
                                                      {"tustin", A::TUSTIN},
                                                      {"matrix_exponential", A::MATRIX_EXPONENTIAL}};
     const std::map<std::string, NLOCP_ALGORITHM> algorithms = {{"gnms", GNMS}, {"ilqr", ILQR}};
+    const std::map<std::string, LQOCP_SOLVER> lqSolvers = {{"gnriccati_solver", GNRICCATI_SOLVER},
+                                                           {"hpipm_solver", HPIPM_SOLVER},
+                                                           {"ipm_solver", IPM_SOLVER}};
     const Handlers handlers = {
         {"nlocp_algorithm",
          [&](const std::string& v) {
@@ -168,6 +193,12 @@ void NLOptConSettings::load(const std::string& filename, bool verbose, const std
          [&](const std::string& v) { s.maxDefectSum = r.number("maxDefectSum", v); }},
         {"meritFunctionRho",
          [&](const std::string& v) { s.meritFunctionRho = r.number("meritFunctionRho", v); }},
+        {"maxConstraintViolation",
+         [&](const std::string& v) {
+             s.maxConstraintViolation = r.number("maxConstraintViolation", v);
+         }},
+        {"lqocp_solver",
+         [&](const std::string& v) { s.lqocp_solver = r.choice("lqocp_solver", v, lqSolvers); }},
         {"nThreads", [&](const std::string& v) { s.nThreads = r.integer("nThreads", v); }},
         {"pipelineBackwardPass",
          [&](const std::string& v) {
@@ -204,7 +235,32 @@ void NLOptConSettings::load(const std::string& filename, bool verbose, const std
         };
         apply(sub, lh, lr);
     };
-    apply(*block, handlers, r, {{"line_search", lineSearch}});
+    auto lqocSolver = [&](const ptree& sub) {
+        const Reader lr(filename, ns + ".lqoc_solver_settings");
+        LQOCSolverSettings& l = s.lqoc_solver_settings;
+        const Handlers lh = {
+            {"num_lqoc_iterations",
+             [&](const std::string& v) {
+                 l.num_lqoc_iterations = lr.integer("num_lqoc_iterations", v);
+             }},
+            {"lqoc_debug_print",
+             [&](const std::string& v) { l.lqoc_debug_print = lr.boolean("lqoc_debug_print", v); }},
+            {"tolStationarity",
+             [&](const std::string& v) {
+                 l.ipm.tolStationarity = lr.number("tolStationarity", v);
+             }},
+            {"tolEquality",
+             [&](const std::string& v) { l.ipm.tolEquality = lr.number("tolEquality", v); }},
+            {"tolInequality",
+             [&](const std::string& v) { l.ipm.tolInequality = lr.number("tolInequality", v); }},
+            {"tolComplementarity",
+             [&](const std::string& v) {
+                 l.ipm.tolComplementarity = lr.number("tolComplementarity", v);
+             }},
+        };
+        apply(sub, lh, lr);
+    };
+    apply(*block, handlers, r, {{"line_search", lineSearch}, {"lqoc_solver_settings", lqocSolver}});
     try {
         s.validate();
     } catch (const ct::Error& e) {
@@ -229,6 +285,9 @@ std::string NLOptConSettings::toString() const {
        << "  min_cost_improvement     " << min_cost_improvement << "\n"
        << "  maxDefectSum             " << maxDefectSum << "\n"
        << "  meritFunctionRho         " << meritFunctionRho << "\n"
+       << "  maxConstraintViolation   " << maxConstraintViolation << "\n"
+       << "  lqocp_solver             " << optcon::toString(lqocp_solver) << "\n"
+       << "  num_lqoc_iterations      " << lqoc_solver_settings.num_lqoc_iterations << "\n"
        << "  nThreads                 " << nThreads << "\n"
        << "  pipelineBackwardPass     " << (pipelineBackwardPass ? "true" : "false") << "\n"
        << "  line_search.type         " << optcon::toString(lineSearchSettings.type) << "\n"

@@ -19,6 +19,8 @@ std::string toString(SolverStatus status) {
             return "diverged";
         case SolverStatus::NON_FINITE:
             return "non-finite";
+        case SolverStatus::INFEASIBLE:
+            return "infeasible";
     }
     return "unknown";
 }

@@ -4,23 +4,7 @@
 // Eigen's run-time malloc check, reported to a counter rather than aborting, so that the tests
 // can count the allocations inside a call. Set before Eigen is included; it also turns Eigen's
 // other assertions on in this file, which still abort.
-#include <atomic>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-namespace ct_test {
-inline std::atomic<int> g_eigenAllocations{0};
-inline void eigenAssertFailed(const char* condition) {
-    if (std::strstr(condition, "heap allocation is forbidden") != nullptr) {
-        ++g_eigenAllocations;
-        return;
-    }
-    std::fprintf(stderr, "Eigen assertion failed: %s\n", condition);
-    std::abort();
-}
-}  // namespace ct_test
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x) ((x) ? (void)0 : ct_test::eigenAssertFailed(#x))
+#include "../../common/EigenMallocCounter.h"  // first: before Eigen
 
 #include <ct/core/core.h>
 #include <gtest/gtest.h>

@@ -336,8 +336,9 @@ TEST(GNRiccatiSolver, StabilizedRecursionEqualsStandard) {
                           1e-10);
             EXPECT_NEAR(standard.getPredictedCostChange(), stabilized.getPredictedCostChange(),
                         1e-9);
-            if (epsilon == 0.0)
+            if (epsilon == 0.0) {
                 EXPECT_LT(maxDifferenceToKKT(stabilized, *p), 1e-9);
+            }
         }
     }
 }

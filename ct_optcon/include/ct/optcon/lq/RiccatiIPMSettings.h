@@ -38,7 +38,7 @@ struct RiccatiIPMSettings {
     bool warmStart = false;
     //! Slacks and multipliers of a warm start are raised to at least this value.
     double warmStartFloor = 1e-3;
-    //! Slacks and multipliers of a cold start: max(distance to the bound, this), and this.
+    //! A cold start's slacks are max(distance to the bound, v), multipliers v^2 / slack.
     double initialValue = 1.0;
     //! Steps stop this fraction short of the boundary (slacks and multipliers stay positive).
     double fractionToBoundary = 0.995;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -172,16 +173,17 @@ void RiccatiIPMSolver<N, M>::loadBounds() {
             }
         const int ng = generalRows_[i];
         if (ng > 0) {
-            const std::string where = "RiccatiIPMSolver, stage " + std::to_string(k);
-            core::checkShape(p.C_[i], ng, n, where.c_str(), "C");
-            core::checkShape(p.D_[i], ng, m, where.c_str(), "D");
-            core::checkFinite(p.C_[i], where.c_str(), "C");
+            char where[48];  // a stack buffer: solve() must not allocate
+            std::snprintf(where, sizeof(where), "RiccatiIPMSolver, stage %d", k);
+            core::checkShape(p.C_[i], ng, n, where, "C");
+            core::checkShape(p.D_[i], ng, m, where, "D");
+            core::checkFinite(p.C_[i], where, "C");
             if (k < K)
-                core::checkFinite(p.D_[i], where.c_str(), "D");
-            core::checkSize(p.d_ub_[i], ng, where.c_str(), "d_ub");
+                core::checkFinite(p.D_[i], where, "D");
+            core::checkSize(p.d_ub_[i], ng, where, "d_ub");
             if (softGeneral) {
-                core::checkSize(p.d_soft_Z_[i], ng, where.c_str(), "soft Z");
-                core::checkSize(p.d_soft_z_[i], ng, where.c_str(), "soft z");
+                core::checkSize(p.d_soft_Z_[i], ng, where, "soft Z");
+                core::checkSize(p.d_soft_z_[i], ng, where, "soft z");
             }
         }
         for (int l = 0; l < ng; ++l, ++r)
@@ -249,7 +251,8 @@ void RiccatiIPMSolver<N, M>::initializeIterate(bool warm) {
                 s_[side](r) = soft ? v0 : 0.0;
                 ls_[side](r) = soft ? v0 : 0.0;
                 t_[side](r) = std::max(sign * y_(r) - bound + s_[side](r), v0);
-                lam_[side](r) = v0;
+                // lam t = v0^2 for every bound: a far bound starts with a small multiplier.
+                lam_[side](r) = v0 * v0 / t_[side](r);
             }
         }
     }

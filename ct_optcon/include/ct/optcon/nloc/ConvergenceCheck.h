@@ -14,9 +14,9 @@ namespace optcon {
 /**
  * @brief The status of a shooting iteration from its line search: converged when the merit
  * changed by at most min_cost_improvement and the iterate is feasible (defects sum to at most
- * maxDefectSum, and so does the constraint violation).
+ * maxDefectSum, the constraint violation to at most maxConstraintViolation).
  *
- * |phi0 - phi_new| <= min_cost_improvement and ||c||_1 <= maxDefectSum after an accepted step;
+ * |phi0 - phi_new| <= min_cost_improvement and feasibility after an accepted step;
  * when no trial was accepted, the iterate is at the optimum (converged) if the first trial and the
  * directional derivative change phi by at most max(min_cost_improvement, 1e-13 max(1, |phi0|))
  * (rounding), else the line search failed; non-finite if no trial was finite.
@@ -26,11 +26,13 @@ namespace optcon {
 class ConvergenceCheck {
 public:
     explicit ConvergenceCheck(const NLOptConSettings& settings)
-        : minImprovement_(settings.min_cost_improvement), maxDefectSum_(settings.maxDefectSum) {}
+        : minImprovement_(settings.min_cost_improvement),
+          maxDefectSum_(settings.maxDefectSum),
+          maxViolation_(settings.maxConstraintViolation) {}
 
     //! Whether the iterate meets the feasibility tolerances.
     bool feasible(const MeritTerms& iterate) const {
-        return iterate.defectNorm <= maxDefectSum_ && iterate.constraintViolation <= maxDefectSum_;
+        return iterate.defectNorm <= maxDefectSum_ && iterate.constraintViolation <= maxViolation_;
     }
 
     /**
@@ -60,7 +62,7 @@ public:
     }
 
 private:
-    double minImprovement_, maxDefectSum_;
+    double minImprovement_, maxDefectSum_, maxViolation_;
 };
 
 }  // namespace optcon

@@ -3,7 +3,9 @@
 #include <string>
 
 #include <ct/core/integration/IntegrationType.h>
+
 #include <ct/core/sensitivity/SensitivityApproximation.h>
+#include "../lq/RiccatiIPMSettings.h"
 
 namespace ct {
 namespace optcon {
@@ -33,6 +35,27 @@ struct LineSearchSettings {
 };
 
 /**
+ * @brief Settings of the constrained LQ solver inside the shooting solvers (the original's
+ * LQOCSolverSettings): the interior-point iteration limit num_lqoc_iterations and its debug print,
+ * and the remaining RiccatiIPMSettings (tolerances). The interior point warm-starts its
+ * multipliers and slacks from the previous iteration's LQ problem.
+ * Usage: `settings.lqoc_solver_settings.num_lqoc_iterations = 30;`
+ */
+struct LQOCSolverSettings {
+    int num_lqoc_iterations = 50;
+    bool lqoc_debug_print = false;
+    RiccatiIPMSettings ipm;  //!< tolerances etc.; maxIterations and verbose come from the above
+
+    //! The interior point's settings, with maxIterations and verbose from the members above.
+    RiccatiIPMSettings ipmSettings() const {
+        RiccatiIPMSettings s = ipm;
+        s.maxIterations = num_lqoc_iterations;
+        s.verbose = lqoc_debug_print;
+        return s;
+    }
+};
+
+/**
  * @brief Settings of the Gauss-Newton shooting solvers (NLOptConSolver), with the original
  * toolbox's names and defaults; load() reads them from an INFO or .json file.
  *
@@ -42,6 +65,12 @@ struct LineSearchSettings {
  */
 struct NLOptConSettings {
     enum NLOCP_ALGORITHM { GNMS = 0, ILQR, NUM_TYPES };
+    /**
+     * The LQ solver: GNRICCATI_SOLVER (unconstrained; a constrained problem takes the interior
+     * point instead), or the interior point RiccatiIPMSolver under the original's name
+     * HPIPM_SOLVER or its own IPM_SOLVER.
+     */
+    enum LQOCP_SOLVER { GNRICCATI_SOLVER = 0, HPIPM_SOLVER = 1, IPM_SOLVER = 2 };
     using APPROXIMATION = core::SensitivityApproximationSettings::APPROXIMATION;
 
     NLOCP_ALGORITHM nlocp_algorithm = GNMS;
@@ -59,6 +88,10 @@ struct NLOptConSettings {
     //! The floor of the merit weight rho on the defects: the solver raises rho at each iteration
     //! to the exact-penalty bound of its LQ step (MeritFunction), never below this value.
     double meritFunctionRho = 0.0;
+    //! Converged only with the constraint violation sum_k ||max(0, g - ub, lb - g)||_1 below this.
+    double maxConstraintViolation = 1e-6;
+    LQOCP_SOLVER lqocp_solver = GNRICCATI_SOLVER;
+    LQOCSolverSettings lqoc_solver_settings;
     int nThreads = 1;
     //! With nThreads > 1: the Riccati backward pass runs behind the parallel linearisation
     //! (stage by stage as they are ready) instead of after it. Same result, less time.
@@ -82,6 +115,7 @@ struct NLOptConSettings {
 std::string toString(NLOptConSettings::NLOCP_ALGORITHM algorithm);
 std::string toString(NLOptConSettings::APPROXIMATION approximation);
 std::string toString(LineSearchSettings::TYPE type);
+std::string toString(NLOptConSettings::LQOCP_SOLVER solver);
 
 }  // namespace optcon
 }  // namespace ct

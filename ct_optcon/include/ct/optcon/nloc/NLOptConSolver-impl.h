@@ -75,6 +75,21 @@ void NLOptConSolver<N, M>::build() {
     reg.epsilon = settings_.epsilon;
     reg.fixedHessianCorrection = settings_.fixedHessianCorrection;
     lq_.configure(K_, n, m, reg);
+    // Constraints: the LQ problem gets their structure, and the interior point solves it (unless
+    // the user gave an LQ solver of their own).
+    const auto& constraints = workers_.front()->constraints();
+    constraints.enable(lq_.problem());
+    const bool wantIpm =
+        settings_.lqocp_solver != NLOptConSettings::GNRICCATI_SOLVER || constraints.any();
+    if (!userLQSolver_) {
+        if (wantIpm) {
+            RiccatiIPMSettings ipm = settings_.lqoc_solver_settings.ipmSettings();
+            ipm.warmStart = true;  // the multipliers of the last iteration's LQ problem
+            lq_.setSolver(std::make_shared<RiccatiIPMSolver<N, M>>(ipm));
+        } else if (!std::dynamic_pointer_cast<GNRiccatiSolver<N, M>>(lq_.solver())) {
+            lq_.setSolver(std::make_shared<GNRiccatiSolver<N, M>>());
+        }
+    }
 
     log_.reserve(std::max(settings_.max_iterations, 1) + 1);
     merit_.reset(settings_.meritFunctionRho);
@@ -181,6 +196,7 @@ bool NLOptConSolver<N, M>::shiftIterate(int stages) {
         c.u[k] = w.u[k + stages];
         c.d[k] = w.d[k + stages];
         c.stageCost[k] = w.stageCost[k + stages];
+        c.stageViolation[k] = w.stageViolation[k + stages];
     }
     // The tail holds the last state and control, each stage its own shot; the last one ends
     // where its rollout does (no defect), as in setInitialGuess.
@@ -196,6 +212,9 @@ bool NLOptConSolver<N, M>::shiftIterate(int stages) {
         throw ct::Error(
             "NLOptConSolver::shiftIterate: the cost of the shifted iterate is not finite");
     acceptCandidate();
+    // The interior point's multipliers and slacks move with the horizon too.
+    if (const auto ipm = std::dynamic_pointer_cast<RiccatiIPMSolver<N, M>>(lq_.solver()))
+        ipm->shiftWarmStart(stages);
     restart();
     return true;
 }
@@ -219,7 +238,9 @@ void NLOptConSolver<N, M>::prepareIteration() {
             throw ct::Error(lastError_);
         }
         lastError_ = e.what();
-        status_ = SolverStatus::DIVERGED;
+        const auto ipm = std::dynamic_pointer_cast<RiccatiIPMSolver<N, M>>(lq_.solver());
+        status_ = ipm && ipm->getStatus() == IPMStatus::INFEASIBLE ? SolverStatus::INFEASIBLE
+                                                                   : SolverStatus::DIVERGED;
         throw;
     } catch (...) {
         lastError_ = lq_.failedPhase() == Phase::LINEARIZATION
@@ -446,6 +467,7 @@ void NLOptConSolver<N, M>::changeNonlinearSystem(const typename ProblemT::System
 template <int N, int M>
 void NLOptConSolver<N, M>::setLQSolver(const std::shared_ptr<LQOCSolver<N, M>>& lqSolver) {
     lq_.setSolver(lqSolver);
+    userLQSolver_ = true;
     prepared_ = false;
 }
 

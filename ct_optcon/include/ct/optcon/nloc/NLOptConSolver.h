@@ -9,6 +9,7 @@
 #include <ct/core/types/StateTrajectory.h>
 
 #include "../lq/GNRiccatiSolver.h"
+#include "../lq/RiccatiIPMSolver.h"
 #include "../problem/ContinuousOptConProblem.h"
 #include "ConvergenceCheck.h"
 #include "IterationLog.h"
@@ -108,6 +109,8 @@ public:
     double getMeritWeight() const { return merit_.weight(); }
     //! sum_k ||d_k||_1 over the shot defects.
     double getDefectNorm() const { return iterate_.defectNorm; }
+    //! The l1 violation of the problem's constraints by the current iterate (0 without any).
+    double getConstraintViolation() const { return iterate_.constraintViolation; }
     SolverStatus getStatus() const { return status_; }
     const std::string& getLastError() const { return lastError_; }
     const std::vector<IterationRecord>& getIterationRecords() const { return log_.records(); }
@@ -168,6 +171,7 @@ private:
     MeritFunction merit_;
     double costTimeOffset_ = 0.0;
     bool initialized_ = false, prepared_ = false;
+    bool userLQSolver_ = false;  // setLQSolver was called: keep that solver across rebuilds
 
     LQSubproblem<STATE_DIM, CONTROL_DIM> lq_;
 

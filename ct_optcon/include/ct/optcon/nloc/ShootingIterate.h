@@ -24,9 +24,11 @@ struct ShootingIterate {
     core::StateVectorArray<STATE_DIM> x;
     core::ControlVectorArray<CONTROL_DIM> u;
     core::StateVectorArray<STATE_DIM> d;
-    std::vector<double> stageCost;  //!< K + 1 entries, the final cost last
-    double cost = 0.0;              //!< J, set by sumUp()
-    double defectNorm = 0.0;        //!< sum_k ||d_k||_1, set by sumUp()
+    std::vector<double> stageCost;       //!< K + 1 entries, the final cost last
+    std::vector<double> stageViolation;  //!< K + 1 l1 constraint violations, the terminal last
+    double cost = 0.0;                   //!< J, set by sumUp()
+    double defectNorm = 0.0;             //!< sum_k ||d_k||_1, set by sumUp()
+    double constraintViolation = 0.0;    //!< sum of stageViolation, set by sumUp()
 
     //! K stages of zeros (allocates).
     void resize(int K, int n, int m) {
@@ -35,7 +37,8 @@ struct ShootingIterate {
         u.assign(k, ControlVectorT::Zero(m));
         d.assign(k, StateVectorT::Zero(n));
         stageCost.assign(k + 1, 0.0);
-        cost = defectNorm = 0.0;
+        stageViolation.assign(k + 1, 0.0);
+        cost = defectNorm = constraintViolation = 0.0;
     }
     //! cost and defectNorm from the stages.
     void sumUp() {
@@ -45,6 +48,9 @@ struct ShootingIterate {
         defectNorm = 0.0;
         for (const auto& dk : d)
             defectNorm += dk.template lpNorm<1>();
+        constraintViolation = 0.0;
+        for (double v : stageViolation)
+            constraintViolation += v;
     }
     //! sum_k ||x_k||_1: the scale of the states, for the rounding level of the defects.
     double stateNorm() const {
@@ -53,11 +59,12 @@ struct ShootingIterate {
             s += xk.template lpNorm<1>();
         return s;
     }
-    //! The terms of the merit function (no constraint violation yet).
+    //! The terms of the merit function.
     MeritTerms meritTerms() const {
         MeritTerms t;
         t.cost = cost;
         t.defectNorm = defectNorm;
+        t.constraintViolation = constraintViolation;
         return t;
     }
     //! Exchanges the storage of two iterates (no allocation).
@@ -66,8 +73,10 @@ struct ShootingIterate {
         u.swap(other.u);
         d.swap(other.d);
         stageCost.swap(other.stageCost);
+        stageViolation.swap(other.stageViolation);
         std::swap(cost, other.cost);
         std::swap(defectNorm, other.defectNorm);
+        std::swap(constraintViolation, other.constraintViolation);
     }
 };
 

@@ -59,6 +59,7 @@ bool ShotRollout<N, M>::run(Evaluators& evaluators, ParallelFor& pool, int first
             try {
                 e.propagate(k, out.x[k], out.u[k], next);
                 out.stageCost[k] = e.stageCost(k, out.x[k], out.u[k]);
+                out.stageViolation[k] = e.stageViolation(k, out.x[k], out.u[k]);
             } catch (const ct::Error& error) {
                 record(failure, k, error.what());  // e.g. the integrator met a non-finite state
                 return;
@@ -69,6 +70,10 @@ bool ShotRollout<N, M>::run(Evaluators& evaluators, ParallelFor& pool, int first
             }
             if (!std::isfinite(out.stageCost[k])) {
                 record(failure, k, "the stage cost is not finite");
+                return;
+            }
+            if (!std::isfinite(out.stageViolation[k])) {
+                record(failure, k, "the constraints are not finite");
                 return;
             }
             if (!lastOfShot)
@@ -86,8 +91,11 @@ bool ShotRollout<N, M>::run(Evaluators& evaluators, ParallelFor& pool, int first
     Failure& failure = failures_.front();
     try {
         out.stageCost[K_] = evaluators.front()->finalCost(out.x[K_]);
+        out.stageViolation[K_] = evaluators.front()->finalViolation(out.x[K_]);
         if (!std::isfinite(out.stageCost[K_]))
             record(failure, K_, "the final cost is not finite");
+        else if (!std::isfinite(out.stageViolation[K_]))
+            record(failure, K_, "the terminal constraints are not finite");
     } catch (const ct::Error& error) {
         record(failure, K_, error.what());
     }

@@ -12,8 +12,9 @@ enum class SolverStatus {
     CONVERGED,
     MAX_ITERATIONS,
     LINE_SEARCH_FAILED,
-    DIVERGED,   //!< the LQ subproblem failed (for example an indefinite Hessian)
-    NON_FINITE  //!< the rollouts or the LQ step gave non-finite numbers
+    DIVERGED,    //!< the LQ subproblem failed (for example an indefinite Hessian)
+    NON_FINITE,  //!< the rollouts or the LQ step gave non-finite numbers
+    INFEASIBLE   //!< the linearised constraints cannot be met (the interior point's verdict)
 };
 std::string toString(SolverStatus status);
 

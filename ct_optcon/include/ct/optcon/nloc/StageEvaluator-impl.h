@@ -6,7 +6,7 @@ namespace optcon {
 template <int N, int M>
 StageEvaluator<N, M>::StageEvaluator(const ProblemT& problem, const NLOptConSettings& settings,
                                      int K)
-    : settings_(settings), K_(K) {
+    : settings_(settings), K_(K), constraints_(problem, K) {
     const int m = problem.controlDim();
     system_.reset(problem.getNonlinearSystem()->clone());
     controller_ = std::make_shared<core::ConstantController<N, M>>(ControlVectorT::Zero(m));
@@ -73,6 +73,8 @@ void StageEvaluator<N, M>::linearizeFinal(const StateVectorT& x, LQOCProblem<N, 
     lq.Q_[k] = a.lxx;
     lq.qv_[k] = a.lx;
     lq.q_[k] = a.value;
+    if (constraints_.any())
+        constraints_.linearize(K_, stageTime(K_), x, zeroControl_, lq);
 }
 
 template <int N, int M>
@@ -92,6 +94,8 @@ void StageEvaluator<N, M>::linearize(int k, const StateVectorT& x, const Control
     lq.qv_[k] = dt * a.lx;
     lq.rv_[k] = dt * a.lu;
     lq.q_[k] = dt * a.value;
+    if (constraints_.any())
+        constraints_.linearize(k, stageTime(k), x, u, lq);
 }
 
 }  // namespace optcon

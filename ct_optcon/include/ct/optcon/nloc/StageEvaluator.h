@@ -10,6 +10,7 @@
 #include "../problem/ContinuousOptConProblem.h"
 #include "../problem/LQOCProblem.h"
 #include "NLOptConSettings.h"
+#include "StageConstraints.h"
 
 namespace ct {
 namespace optcon {
@@ -54,9 +55,17 @@ public:
                    LQOCProblem<STATE_DIM, CONTROL_DIM>& lq);
     //! Stage K of the LQ subproblem around x: Q_K, q_K, c_K of Phi.
     void linearizeFinal(const StateVectorT& x, LQOCProblem<STATE_DIM, CONTROL_DIM>& lq);
+    //! The l1 constraint violation of stage k (k = K: the terminal constraints), on the cost's
+    //! clock; 0 without constraints. linearize and linearizeFinal also write the stage's bounds.
+    double stageViolation(int k, const StateVectorT& x, const ControlVectorT& u) {
+        return constraints_.any() ? constraints_.violation(k, stageTime(k), x, u) : 0.0;
+    }
+    double finalViolation(const StateVectorT& x) { return stageViolation(K_, x, zeroControl_); }
+    const StageConstraints<STATE_DIM, CONTROL_DIM>& constraints() const { return constraints_; }
 
 private:
     void buildSensitivities();
+    double stageTime(int k) const { return costTimeOffset_ + k * settings_.dt; }
 
     NLOptConSettings settings_;
     int K_;
@@ -69,6 +78,7 @@ private:
     std::unique_ptr<core::SensitivityIntegrator<STATE_DIM, CONTROL_DIM>> sensitivity_;
     std::unique_ptr<CostFunctionQuadratic<STATE_DIM, CONTROL_DIM>> cost_;
     ControlVectorT zeroControl_;
+    StageConstraints<STATE_DIM, CONTROL_DIM> constraints_;
 };
 
 }  // namespace optcon

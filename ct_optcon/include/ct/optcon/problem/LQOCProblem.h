@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -271,25 +272,27 @@ public:
         const int n = stateDim_, m = controlDim_;
         for (int k = 0; k <= K_; ++k) {
             const std::size_t i = static_cast<std::size_t>(k);
-            const std::string where = "LQOCProblem, stage " + std::to_string(k);
-            core::checkShape(Q_[i], n, n, where.c_str(), "Q");
-            core::checkFinite(Q_[i], where.c_str(), "Q");
-            core::checkSize(qv_[i], n, where.c_str(), "q");
-            core::checkFinite(qv_[i], where.c_str(), "q");
+            // A stack buffer: verify() runs in every solve, which must not allocate.
+            char where[48];
+            std::snprintf(where, sizeof(where), "LQOCProblem, stage %d", k);
+            core::checkShape(Q_[i], n, n, where, "Q");
+            core::checkFinite(Q_[i], where, "Q");
+            core::checkSize(qv_[i], n, where, "q");
+            core::checkFinite(qv_[i], where, "q");
             if (k == K_)
                 break;
-            core::checkShape(A_[i], n, n, where.c_str(), "A");
-            core::checkFinite(A_[i], where.c_str(), "A");
-            core::checkShape(B_[i], n, m, where.c_str(), "B");
-            core::checkFinite(B_[i], where.c_str(), "B");
-            core::checkSize(b_[i], n, where.c_str(), "b");
-            core::checkFinite(b_[i], where.c_str(), "b");
-            core::checkShape(P_[i], m, n, where.c_str(), "P");
-            core::checkFinite(P_[i], where.c_str(), "P");
-            core::checkShape(R_[i], m, m, where.c_str(), "R");
-            core::checkFinite(R_[i], where.c_str(), "R");
-            core::checkSize(rv_[i], m, where.c_str(), "r");
-            core::checkFinite(rv_[i], where.c_str(), "r");
+            core::checkShape(A_[i], n, n, where, "A");
+            core::checkFinite(A_[i], where, "A");
+            core::checkShape(B_[i], n, m, where, "B");
+            core::checkFinite(B_[i], where, "B");
+            core::checkSize(b_[i], n, where, "b");
+            core::checkFinite(b_[i], where, "b");
+            core::checkShape(P_[i], m, n, where, "P");
+            core::checkFinite(P_[i], where, "P");
+            core::checkShape(R_[i], m, m, where, "R");
+            core::checkFinite(R_[i], where, "R");
+            core::checkSize(rv_[i], m, where, "r");
+            core::checkFinite(rv_[i], where, "r");
         }
         core::checkSize(dx0_, n, "LQOCProblem", "dx0");
         core::checkFinite(dx0_, "LQOCProblem", "dx0");
