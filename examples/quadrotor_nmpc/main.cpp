@@ -23,6 +23,9 @@ using Policy = core::StateFeedbackController<Dyn, Dyn>;
 namespace {
 const Eigen::Vector3d kTarget(1.0, 0.5, 0.3);
 constexpr double kGustStart = 1.5, kGustEnd = 1.8, kGustAcceleration = 3.0;  // 1.5 N / 0.5 kg
+// The rotors' thrust range, as multiples of the hover thrust: the MPC plans within it (a hard
+// input bound, solved by the interior point), the plant's actuators saturate at it.
+constexpr double kThrustMin = 0.6, kThrustMax = 1.25;
 
 //! The plant: the quadrotor and a gust along y that the controller's model does not have.
 class GustyQuadrotor : public models::Quadrotor<> {
@@ -37,21 +40,28 @@ public:
 };
 
 //! The MPC's policy (time axis from t_policy, dynamic size) as the plant's controller.
+//! The thrust saturates at the rotors' range (the feedback part of the policy may ask for more).
 class MpcPolicyController : public core::Controller<12, 4> {
 public:
-    MpcPolicyController(const Policy& policy, double tPolicy)
-        : policy_(policy), t0_(tPolicy), x_(12), u_(4) {}
+    MpcPolicyController(const Policy& policy, double tPolicy, std::shared_ptr<int> saturated)
+        : policy_(policy), t0_(tPolicy), x_(12), u_(4), saturated_(std::move(saturated)) {}
     MpcPolicyController* clone() const override { return new MpcPolicyController(*this); }
     void computeControl(const StateVectorT& x, const double& t, ControlVectorT& u) override {
         x_ = x;
         policy_.computeControl(x_, t - t0_, u_);
         u = u_;
+        const double hover = models::Quadrotor<>::hoverThrust();
+        const double thrust = std::min(std::max(u(0), kThrustMin * hover), kThrustMax * hover);
+        if (thrust != u(0))
+            ++*saturated_;
+        u(0) = thrust;
     }
 
 private:
     Policy policy_;
     double t0_;
     Eigen::VectorXd x_, u_;
+    std::shared_ptr<int> saturated_;
 };
 
 //! Every control cycle: prepare (warm start, linearise, backward pass), then the feedback from
@@ -63,6 +73,9 @@ public:
           mpc_(mpc) {}
     ~NmpcSimulator() override { stop(); }
     int failures() const { return failures_; }
+    //! The largest thrust any policy planned (its feed-forward), and the saturated plant calls.
+    double largestPlannedThrust() const { return largestPlanned_; }
+    int saturatedCalls() const { return *saturated_; }
 
 protected:
     void prepareControllerIteration(const StateVectorT& /*x*/, double t) override {
@@ -72,7 +85,9 @@ protected:
         x_ = x;
         if (!mpc_.finishIteration(x_, t, policy_, tPolicy_))
             ++failures_;
-        setController(std::make_shared<MpcPolicyController>(policy_, tPolicy_));
+        for (const auto& u : policy_.uff())
+            largestPlanned_ = std::max(largestPlanned_, u(0));
+        setController(std::make_shared<MpcPolicyController>(policy_, tPolicy_, saturated_));
     }
 
 private:
@@ -81,6 +96,8 @@ private:
     Policy policy_;
     double tPolicy_ = 0.0;
     int failures_ = 0;
+    double largestPlanned_ = 0.0;
+    std::shared_ptr<int> saturated_ = std::make_shared<int>(0);
 };
 
 optcon::ContinuousOptConProblem<Dyn, Dyn> quadrotorProblem(double horizon) {
@@ -99,10 +116,20 @@ optcon::ContinuousOptConProblem<Dyn, Dyn> quadrotorProblem(double horizon) {
     cost->addIntermediateTerm(std::make_shared<Term>(Q, R, xT, uHover, "tracking"));
     cost->addFinalTerm(
         std::make_shared<Term>(Qf, Eigen::MatrixXd::Zero(4, 4), xT, uHover, "final"));
-    return optcon::ContinuousOptConProblem<Dyn, Dyn>(
+    optcon::ContinuousOptConProblem<Dyn, Dyn> problem(
         horizon, Eigen::VectorXd::Zero(12),
         std::make_shared<core::DynamicSizeSystem<12, 4>>(std::make_shared<models::Quadrotor<>>()),
         cost, std::make_shared<core::DynamicSizeLinearizer<12, 4>>(codegen));
+    // Thrust limits on the first input only (the sparsity vector selects it).
+    const double hover = models::Quadrotor<>::hoverThrust();
+    auto thrust = std::make_shared<optcon::ConstraintContainerAnalytical<Dyn, Dyn>>(12, 4);
+    thrust->addIntermediateConstraint(
+        std::make_shared<optcon::ControlInputConstraint<Dyn, Dyn>>(
+            Eigen::VectorXd::Constant(1, kThrustMin * hover),
+            Eigen::VectorXd::Constant(1, kThrustMax * hover), Eigen::Vector4i(1, 0, 0, 0), 12),
+        false);
+    problem.setInputBoxConstraints(thrust);
+    return problem;
 }
 }  // namespace
 
@@ -157,9 +184,14 @@ int main(int argc, char** argv) {
                   << " policies applied, failures " << sim.failures() << "\n"
                   << "distance to the target: " << errorBeforeGust << " m before the gust, "
                   << worstAfterGust << " m at worst after it, " << finalError << " m at the end\n"
+                  << "thrust: planned at most " << sim.largestPlannedThrust() << " N (limit "
+                  << kThrustMax * models::Quadrotor<>::hoverThrust() << " N), the plant saturated "
+                  << sim.saturatedCalls() << " times\n"
                   << mpc.mpcSummary() << "\nwrote " << outDir << "/quadrotor_nmpc.csv\n";
-        const bool ok = sim.failures() == 0 && errorBeforeGust < 0.05 && finalError < 0.03 &&
-                        worstAfterGust > errorBeforeGust;
+        const bool ok =
+            sim.failures() == 0 && errorBeforeGust < 0.05 && finalError < 0.03 &&
+            worstAfterGust > errorBeforeGust &&
+            sim.largestPlannedThrust() <= kThrustMax * models::Quadrotor<>::hoverThrust() + 1e-6;
         return ok ? 0 : 1;
     } catch (const std::exception& e) {
         std::cerr << "example_quadrotor_nmpc: " << e.what() << "\n";

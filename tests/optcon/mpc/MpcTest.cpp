@@ -367,3 +367,40 @@ TEST(MPC, RejectsBadUse) {
     EXPECT_THROW(MPC<Solver>(lq.problem(0.5, Eigen::Vector2d(1, 0)), rtiSettings(0.01), bad),
                  ct::Error);
 }
+
+// A constrained problem in the loop: the double integrator from 1 m with |u| <= 0.5 (the LQR gain
+// asks for several times that), one interior-point solve per cycle whose multipliers are shifted
+// with the horizon. The applied input never exceeds the limit, the limit binds early, and the
+// state comes to rest.
+TEST(MPC, KeepsAnInputLimitInClosedLoop) {
+    const double dt = 0.01, T = 1.0, limit = 0.5;
+    const LQSetup lq(dt);
+    const Eigen::Vector2d x0(1.0, 0.0);
+    auto problem = lq.problem(T, x0);
+    auto box = std::make_shared<ConstraintContainerAnalytical<2, 1>>();
+    box->addIntermediateConstraint(
+        std::make_shared<ControlInputConstraint<2, 1>>(Eigen::Matrix<double, 1, 1>(-limit),
+                                                       Eigen::Matrix<double, 1, 1>(limit)),
+        false);
+    problem.setInputBoxConstraints(box);
+    MPC<Solver> mpc(problem, rtiSettings(dt));
+    mpc.setInitialGuess(zeroGuess(int(T / dt), dt));
+    Eigen::Vector2d x = x0;
+    double largest = 0.0;
+    for (int k = 0; k < 600; ++k) {
+        const double t = k * dt;
+        mpc.prepareIteration(t);
+        Policy policy;
+        double tPolicy = 0;
+        ASSERT_TRUE(mpc.finishIteration(x, t, policy, tPolicy)) << k;
+        Eigen::Matrix<double, 1, 1> u;
+        policy.computeControl(x, 0.0, u);
+        EXPECT_LE(std::abs(u(0)), limit + 1e-6) << k;
+        largest = std::max(largest, std::abs(u(0)));
+        x = lq.Ad * x + lq.Bd * u(0);
+    }
+    EXPECT_GT(largest, limit - 1e-6);  // the limit bound the input
+    EXPECT_LT(x.norm(), 0.05);
+    EXPECT_EQ(mpc.numFailures(), 0);
+    EXPECT_EQ(mpc.numShiftedWarmStarts(), 599);
+}

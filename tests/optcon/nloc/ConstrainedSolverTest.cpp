@@ -4,6 +4,7 @@
 // unconstrained iterates), threads, and an unmeetable bound.
 #include <gtest/gtest.h>
 
+#include "FullSpaceNewton.h"
 #include "TestProblems.h"
 
 using namespace ct::optcon;
@@ -196,4 +197,68 @@ TEST(ConstrainedSolver, UnmeetableBoundIsReported) {
     EXPECT_FALSE(solver.solve());
     EXPECT_EQ(solver.getStatus(), SolverStatus::INFEASIBLE) << solver.getLastError();
     EXPECT_NE(solver.getLastError().find("RiccatiIPMSolver"), std::string::npos);
+}
+
+namespace {
+//! The pendulum of TestProblems.h in FullSpaceNewton's form, z = [x; u].
+struct PendulumZ {
+    template <typename T>
+    void operator()(const Eigen::Matrix<T, 3, 1>& z, Eigen::Matrix<T, 2, 1>& dx) const {
+        Eigen::Matrix<T, 2, 1> x;
+        x << z(0), z(1);
+        Eigen::Matrix<T, 1, 1> u;
+        u << z(2);
+        ct_test::PendulumDynamics<T>::f(x, u, dx);
+    }
+};
+}  // namespace
+
+// The torque-limited swing-up's optimum, certified by an independent method: FullSpaceNewton (its
+// own RK4 and AD, Newton on the full-space KKT system) with the controls that GNMS left at the
+// limit held there reaches the same cost to 1e-5, its reduced gradient at those controls has the
+// sign of an active bound's multiplier, and its other controls stay within the limit: the KKT
+// conditions of the constrained NLP.
+TEST(ConstrainedSolver, TorqueLimitedOptimumMatchesFullSpaceKKT) {
+    const double limit = 0.6 * unconstrainedPeakTorque();
+    Problem problem = ct_test::pendulumProblem(kK * kDt);
+    problem.setInputBoxConstraints(torqueLimit(limit));
+    NLOptConSettings s = settingsFor(NLOptConSettings::GNMS, 1);
+    s.lqoc_solver_settings.ipm.tolComplementarity = 1e-10;
+    NLOptConSolver<2, 1> solver(problem, s);
+    solver.setInitialGuess(ct_test::pendulumGuess(kK, kDt, true));
+    ASSERT_TRUE(solver.solve()) << solver.summary();
+
+    using Newton = ct_test::FullSpaceNewton<2, 1, PendulumZ>;
+    Newton::Weights w;
+    w.q << 0.5, 0.05;  // pendulumCost()
+    w.qf << 200.0, 20.0;
+    w.r << 0.02;
+    w.xTarget << M_PI, 0.0;
+    w.uTarget << 0.0;
+    Newton newton(PendulumZ{}, kDt, kK, Eigen::Vector2d::Zero(), w);
+    Eigen::VectorXd z(newton.numVariables());
+    for (int k = 0; k <= kK; ++k)
+        z.segment<2>(newton.xIndex(k)) = solver.getStates()[k];
+    std::vector<int> atUpper, atLower;
+    for (int k = 0; k < kK; ++k) {
+        const double u = solver.getControls()[k](0);
+        z(newton.uIndex(k)) = u;
+        if (u > limit - 1e-5) {
+            atUpper.push_back(k);
+            newton.fixControl(k, 0, limit);
+        } else if (u < -limit + 1e-5) {
+            atLower.push_back(k);
+            newton.fixControl(k, 0, -limit);
+        }
+    }
+    ASSERT_FALSE(atUpper.empty() && atLower.empty());
+    newton.solve(z, 1e-10);
+    EXPECT_NEAR(newton.cost(z), solver.getCost(), 1e-5 * solver.getCost());
+    const Eigen::VectorXd r = newton.reducedGradient(z);
+    for (int k : atUpper)
+        EXPECT_LE(r(k), 1e-6) << k;  // raising u would lower the cost: the upper bound holds it
+    for (int k : atLower)
+        EXPECT_GE(r(k), -1e-6) << k;
+    for (int k = 0; k < kK; ++k)
+        EXPECT_LE(std::abs(z(newton.uIndex(k))), limit + 1e-8) << k;
 }

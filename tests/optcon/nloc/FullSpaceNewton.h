@@ -147,23 +147,31 @@ public:
     /**
      * First-order optimality at w without multipliers: lambda from the state rows of the
      * Lagrangian's gradient (lambda_K = -g_{x_K}, lambda_k = -g_{x_k} + A_k'lambda_{k+1}), then
-     * the largest entry of the control rows g_{u_k} - B_k'lambda_{k+1}, which vanish only at a
-     * stationary point.
+     * the control rows g_{u_k} - B_k'lambda_{k+1} (entry k M + i), which vanish at a stationary
+     * point; at a control held at a bound they are that bound's multiplier.
      */
-    double reducedGradientNorm(const Eigen::VectorXd& w) const {
+    Eigen::VectorXd reducedGradient(const Eigen::VectorXd& w) const {
         const Eigen::VectorXd g = costGradient(w);
+        Eigen::VectorXd r(K_ * M);
         StateT lambda = -g.segment<N>(xIndex(K_));
-        double worst = 0.0;
         for (int k = K_ - 1; k >= 0; --k) {
             const Eigen::Matrix<double, N, NZ> J = stepJacobian(stage(w, k));
-            worst = std::max(
-                worst, (g.segment<M>(uIndex(k)) - J.template rightCols<M>().transpose() * lambda)
-                           .cwiseAbs()
-                           .maxCoeff());
+            r.segment<M>(k * M) =
+                g.segment<M>(uIndex(k)) - J.template rightCols<M>().transpose() * lambda;
             lambda = -g.segment<N>(xIndex(k)) + J.template leftCols<N>().transpose() * lambda;
         }
-        return worst;
+        return r;
     }
+    //! The largest reduced-gradient entry of the controls that are not held (fixControl).
+    double reducedGradientNorm(const Eigen::VectorXd& w) const {
+        Eigen::VectorXd r = reducedGradient(w);
+        for (const auto& f : fixed_)
+            r(f.k * M + f.i) = 0.0;
+        return r.cwiseAbs().maxCoeff();
+    }
+
+    //! Holds control i of stage k at `value` in solve() (an active bound of a constrained NLP).
+    void fixControl(int k, int i, double value) { fixed_.push_back({k, i, value}); }
 
     /**
      * Full Newton steps on the KKT system from w (multipliers from zero) until the defects are
@@ -172,10 +180,15 @@ public:
      * pass a test.
      */
     int solve(Eigen::VectorXd& w, double tolerance, int maxSteps = 50) const {
-        const int nw = numVariables(), nc = (K_ + 1) * N;
+        const int nw = numVariables(), nd = (K_ + 1) * N;
+        const int nc = nd + static_cast<int>(fixed_.size());
         Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nc);
         for (int it = 0; it <= maxSteps; ++it) {
-            const Eigen::VectorXd c = defects(w);
+            Eigen::VectorXd c(nc);
+            c.head(nd) = defects(w);
+            for (std::size_t f = 0; f < fixed_.size(); ++f)
+                c(nd + static_cast<int>(f)) =
+                    w(uIndex(fixed_[f].k) + fixed_[f].i) - fixed_[f].value;
             if (c.cwiseAbs().maxCoeff() < 1e-12 && reducedGradientNorm(w) < tolerance)
                 return it;
             if (it == maxSteps)
@@ -214,6 +227,12 @@ public:
                     }
                 }
             }
+            for (std::size_t f = 0; f < fixed_.size(); ++f) {  // u_{k,i} = value
+                const int row = nw + nd + static_cast<int>(f);
+                const int col = uIndex(fixed_[f].k) + fixed_[f].i;
+                t.emplace_back(row, col, 1.0);
+                t.emplace_back(col, row, 1.0);
+            }
             Eigen::SparseMatrix<double> KKT(nw + nc, nw + nc);
             KKT.setFromTriplets(t.begin(), t.end());
             Eigen::VectorXd rhs(nw + nc);
@@ -232,6 +251,11 @@ public:
     }
 
 private:
+    struct Fixed {
+        int k, i;
+        double value;
+    };
+    std::vector<Fixed> fixed_;
     Dynamics f_;
     double dt_;
     int K_;
