@@ -112,3 +112,40 @@ TEST(NLOptConSettings, ErrorsNameTheFileAndTheKey) {
         EXPECT_NE(std::string(err.what()).find("/nonexistent/solver.info"), std::string::npos);
     }
 }
+
+// The constrained LQ solver's keys: the original's lqocp_solver and lqoc_solver_settings block,
+// plus the interior point's tolerances; wrong values and unknown keys are errors naming them.
+TEST(NLOptConSettings, LoadsTheLQSolverKeys) {
+    NLOptConSettings s;
+    s.load(writeFile("solver.info", R"(
+ilqr
+{
+    lqocp_solver HPIPM_SOLVER
+    maxConstraintViolation 1e-5
+    lqoc_solver_settings
+    {
+        num_lqoc_iterations 7
+        lqoc_debug_print false
+        tolComplementarity 1e-9
+    }
+}
+)"),
+           false, "ilqr");
+    EXPECT_EQ(s.lqocp_solver, NLOptConSettings::HPIPM_SOLVER);
+    EXPECT_DOUBLE_EQ(s.maxConstraintViolation, 1e-5);
+    EXPECT_EQ(s.lqoc_solver_settings.num_lqoc_iterations, 7);
+    EXPECT_EQ(s.lqoc_solver_settings.ipmSettings().maxIterations, 7);
+    EXPECT_DOUBLE_EQ(s.lqoc_solver_settings.ipm.tolComplementarity, 1e-9);
+    EXPECT_EQ(toString(s.lqocp_solver), "HPIPM_SOLVER");
+
+    const std::string badSolver = errorOf("ilqr\n{\n lqocp_solver QPOASES\n}\n");
+    EXPECT_NE(badSolver.find("lqocp_solver"), std::string::npos) << badSolver;
+    const std::string badKey =
+        errorOf("ilqr\n{\n lqoc_solver_settings\n {\n  num_iterations 3\n }\n}\n");
+    EXPECT_NE(badKey.find("num_iterations"), std::string::npos) << badKey;
+    const std::string badCount =
+        errorOf("ilqr\n{\n lqoc_solver_settings\n {\n  num_lqoc_iterations 0\n }\n}\n");
+    EXPECT_NE(badCount.find("maxIterations"), std::string::npos) << badCount;
+    const std::string badTol = errorOf("ilqr\n{\n maxConstraintViolation -1\n}\n");
+    EXPECT_NE(badTol.find("maxConstraintViolation"), std::string::npos) << badTol;
+}
