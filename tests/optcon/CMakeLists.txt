@@ -21,6 +21,7 @@ set(OPTCON_TESTS
   nloc/MeritWeightTest
   nloc/LineSearchTest
   nloc/ConstrainedSolverTest
+  nloc/SoftConstraintTest
   mpc/MpcTest
   mpc/MpcQuadrotorTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.

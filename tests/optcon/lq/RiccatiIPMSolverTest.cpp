@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <ct/optcon/lq/RiccatiIPMSolver.h>
+#include <ct/optcon/lq/SmallMatrixKernels.h>
 
 #include "DenseQP.h"
 #include "RandomLQ.h"
@@ -387,6 +388,73 @@ TEST(RiccatiIPMSolver, ChangedInitialDeviationIsSolvedAgain) {
     EXPECT_LT(ipm.getIterations(), before);  // from the last solution
     expectOptimal(ipm, *p);
     EXPECT_LT((ipm.getSolutionState()[0] - p->dx0_).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(RiccatiIPMSolver, ChangedInitialDeviationCanTakeThePolicy) {
+    // resolveForNewInitialState = false: the feedback of a real-time iteration, du = lv + L dx
+    // rolled through the dynamics from the new dx_0, without further iterations.
+    auto p = randomProblem<4, 2>(10, 4, 2, 30u);
+    boxAroundHalf(*p, 0.5, 0.5);
+    RiccatiIPMSettings s = tightSettings();
+    s.resolveForNewInitialState = false;
+    RiccatiIPMSolver<4, 2> ipm(s);
+    ipm.setProblem(p);
+    ipm.solve();
+    std::vector<Eigen::Vector2d> lv(10);
+    std::vector<Eigen::Matrix<double, 2, 4>> L(10);
+    for (int k = 0; k < 10; ++k) {
+        lv[k] = ipm.get_lv()[k];
+        L[k] = ipm.getFeedback()[k];
+    }
+    const int iterations = ipm.getIterations();
+    p->dx0_.array() += 0.005;
+    ipm.computeStatesAndControls();
+    EXPECT_EQ(ipm.getIterations(), iterations);  // no new iteration
+    Eigen::Vector4d x = p->dx0_;
+    for (int k = 0; k < 10; ++k) {
+        ASSERT_LT((ipm.getSolutionState()[k] - x).cwiseAbs().maxCoeff(), 1e-12) << "stage " << k;
+        const Eigen::Vector2d u = lv[k] + L[k] * x;
+        EXPECT_LT((ipm.getSolutionControl()[k] - u).cwiseAbs().maxCoeff(), 1e-12) << "stage " << k;
+        x = p->A_[k] * x + p->B_[k] * u + p->b_[k];
+    }
+    // Close to the re-solved QP (a first-order step of its solution), but not equal to it.
+    RiccatiIPMSolver<4, 2> exact(tightSettings());
+    exact.setProblem(p);
+    exact.solve();
+    const double d = maxDifference(ipm, exact, 10);
+    EXPECT_GT(d, 0.0);
+    EXPECT_LT(d, 0.05);
+}
+
+TEST(RiccatiIPMSolver, KernelAndEigenProductsAgreeWithGeneralRows) {
+    // n = 14 takes the small-matrix kernels where the CPU has them (also for the rank updates
+    // of the general rows); Eigen's products give the same solution.
+    const int n = 14, m = 5, K = 15;
+    auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(K, n, m, 41u);
+    const auto feasible = boxAroundHalf(*p, 0.5, 0.5);
+    p->enableGeneralConstraints(6, 0);
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    for (int k = 0; k < K; ++k) {
+        p->C_[k] = Eigen::MatrixXd::NullaryExpr(6, n, [&] { return d(gen); });
+        p->D_[k] = Eigen::MatrixXd::NullaryExpr(6, m, [&] { return d(gen); });
+        const Eigen::VectorXd y = p->C_[k] * feasible[k];
+        p->d_lb_[k] = y.array() - 0.05;
+        p->d_ub_[k] = y.array() + 0.03;
+    }
+    RiccatiIPMSolver<Eigen::Dynamic, Eigen::Dynamic> eigen(tightSettings()), fast(tightSettings());
+    eigen.setMatrixProducts(RiccatiProducts::Eigen);
+    eigen.setProblem(p);
+    fast.setProblem(p);
+    EXPECT_FALSE(eigen.usesSmallMatrixKernels());
+    EXPECT_EQ(fast.usesSmallMatrixKernels(), ct::optcon::smallkernels::available());
+    eigen.solve();
+    fast.solve();
+    ASSERT_EQ(eigen.getStatus(), IPMStatus::CONVERGED) << eigen.report();
+    ASSERT_EQ(fast.getStatus(), IPMStatus::CONVERGED) << fast.report();
+    const auto r = expectOptimal(eigen, *p);
+    EXPECT_GT(r.active, 3);
+    EXPECT_LT(maxDifference(eigen, fast, K), 1e-8);
 }
 
 TEST(RiccatiIPMSolver, PolicyReproducesTheSolution) {

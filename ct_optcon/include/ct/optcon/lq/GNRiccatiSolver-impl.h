@@ -437,19 +437,7 @@ template <int N, int M>
 void GNRiccatiSolver<N, M>::computeStatesAndControls() {
     if (!this->problem_)
         throw ct::Error("GNRiccatiSolver::computeStatesAndControls: no problem set");
-    const auto& p = *this->problem_;
-    const int K = p.getNumberOfStages();
-    this->x_sol_[0] = p.dx0_;
-    for (int k = 0; k < K; ++k) {
-        const std::size_t i = static_cast<std::size_t>(k);
-        auto& du = this->u_sol_[i];
-        du = this->lv_[i];
-        du.noalias() += this->L_[i] * this->x_sol_[i];
-        auto& dxNext = this->x_sol_[i + 1];
-        dxNext = p.b_[i];
-        dxNext.noalias() += p.A_[i] * this->x_sol_[i];
-        dxNext.noalias() += p.B_[i] * du;
-    }
+    this->rollOutPolicy();
 }
 
 }  // namespace optcon

@@ -90,6 +90,23 @@ public:
 protected:
     virtual void allocateWorkspace() = 0;
 
+    //! dx_0 from the problem, then du_k = lv_k + L_k dx_k and the dynamics, for k = 0..K-1.
+    void rollOutPolicy() {
+        const auto& p = *problem_;
+        const int K = p.getNumberOfStages();
+        x_sol_[0] = p.dx0_;
+        for (int k = 0; k < K; ++k) {
+            const std::size_t i = static_cast<std::size_t>(k);
+            auto& du = u_sol_[i];
+            du = lv_[i];
+            du.noalias() += L_[i] * x_sol_[i];
+            auto& dxNext = x_sol_[i + 1];
+            dxNext = p.b_[i];
+            dxNext.noalias() += p.A_[i] * x_sol_[i];
+            dxNext.noalias() += p.B_[i] * du;
+        }
+    }
+
     std::shared_ptr<ProblemT> problem_;
     std::vector<StateVectorT> x_sol_;
     std::vector<ControlVectorT> u_sol_;

@@ -44,6 +44,13 @@ struct RiccatiIPMSettings {
     double fractionToBoundary = 0.995;
     //! A multiplier above this while a bound is still violated: the problem is infeasible.
     double infeasibilityMultiplier = 1e10;
+    /**
+     * A dx_0 changed after solve() (the feedback phase of a real-time iteration): true re-solves
+     * the QP from the last solution (exact, a few more iterations); false applies the last
+     * Newton system's affine policy du = lv + L dx (one forward pass; the barrier's curvature in
+     * L keeps it off the active bounds to first order, as in the feedback of an RTI).
+     */
+    bool resolveForNewInitialState = true;
     bool verbose = false;
 
     //! Throws a ct::Error naming the first bad value.

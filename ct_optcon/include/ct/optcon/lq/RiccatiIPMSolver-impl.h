@@ -8,6 +8,8 @@
 #include <sstream>
 #include <utility>
 
+#include "SmallMatrixKernels.h"
+
 namespace ct {
 namespace optcon {
 
@@ -101,8 +103,8 @@ void RiccatiIPMSolver<N, M>::allocateWorkspace() {
     rx_.assign(Ks + 1, StateVectorT::Zero(n));
     ru_.assign(Ks, ControlVectorT::Zero(m));
     dpi_.setZero(n);
-    WC_.setZero(maxGeneral, n);
-    WD_.setZero(maxGeneral, m);
+    WC_.setZero(n, maxGeneral);  // C'W
+    WD_.setZero(m, maxGeneral);  // D'W
     gtmp_.setZero(maxGeneral);
     solvedDx0_.setZero(n);
     haveSolution_ = false;
@@ -318,14 +320,31 @@ void RiccatiIPMSolver<N, M>::assembleMatrices() {
         if (ng > 0) {
             const int rg = r0 + n + (k < K ? m : 0);
             const auto w = weight_.segment(rg, ng);
-            auto WC = WC_.topRows(ng);
-            WC.noalias() = w.asDiagonal() * p.C_[i];
-            q.Q_[i].noalias() += p.C_[i].transpose() * WC;
-            if (k < K) {
-                q.P_[i].noalias() += p.D_[i].transpose() * WC;
-                auto WD = WD_.topRows(ng);
-                WD.noalias() = w.asDiagonal() * p.D_[i];
-                q.R_[i].noalias() += p.D_[i].transpose() * WD;
+            // C'W and D'W (n x ng, m x ng) once; the rank-ng updates of Q, P, R are then plain
+            // products, which Eigen's blocked GEMM does slowly at these sizes (its packing costs
+            // more than the flops): the small-matrix kernels where the Riccati pass uses them,
+            // else coefficient-wise lazy products.
+            auto CtW = WC_.leftCols(ng);
+            CtW.noalias() = p.C_[i].transpose() * w.asDiagonal();
+            auto DtW = WD_.leftCols(ng);
+            if (k < K)
+                DtW.noalias() = p.D_[i].transpose() * w.asDiagonal();
+            if (riccati_.usesSmallMatrixKernels()) {
+                const int ldw = static_cast<int>(WC_.rows()), ldd = static_cast<int>(WD_.rows());
+                smallkernels::multiply(n, n, ng, CtW.data(), ldw, p.C_[i].data(), ng,
+                                       q.Q_[i].data(), n, true, false);
+                if (k < K) {
+                    smallkernels::multiply(m, n, ng, DtW.data(), ldd, p.C_[i].data(), ng,
+                                           q.P_[i].data(), m, true, false);
+                    smallkernels::multiply(m, m, ng, DtW.data(), ldd, p.D_[i].data(), ng,
+                                           q.R_[i].data(), m, true, false);
+                }
+            } else {
+                q.Q_[i].noalias() += CtW.lazyProduct(p.C_[i]);
+                if (k < K) {
+                    q.P_[i].noalias() += DtW.lazyProduct(p.C_[i]);
+                    q.R_[i].noalias() += DtW.lazyProduct(p.D_[i]);
+                }
             }
         }
     }
@@ -721,6 +740,11 @@ void RiccatiIPMSolver<N, M>::computeStatesAndControls() {
     auto& p = *this->problem_;
     if (p.dx0_ == solvedDx0_)
         return;
+    if (!settings_.resolveForNewInitialState) {
+        this->rollOutPolicy();
+        solvedDx0_ = p.dx0_;
+        return;
+    }
     // A new initial deviation (the feedback phase of a real-time iteration): the active set may
     // change, so the QP is solved again, from the last solution.
     loadBounds();

@@ -24,7 +24,8 @@ namespace optcon {
  * imposed (dx_0 is given). The policy du = lv + L dx has L from the last Newton system (the
  * solution's sensitivity with the active set held by the barrier) and lv such that it reproduces
  * the solution. A dx_0 changed after solve() (real-time iteration) is taken by
- * computeStatesAndControls(), which re-solves from the last solution. After setProblem nothing
+ * computeStatesAndControls(), which re-solves from the last solution (or, with
+ * resolveForNewInitialState = false, applies the policy). After setProblem nothing
  * is allocated per solve as long as the constraint structure stays the same.
  * Usage: `RiccatiIPMSolver<12, 4> ipm; ipm.setProblem(lq); ipm.solve();
  * ipm.computeStatesAndControls(); auto du0 = ipm.getSolutionControl()[0];`
@@ -61,6 +62,9 @@ public:
     //! the tail repeats the last stage's. The primal warm start is reset to zero.
     void shiftWarmStart(int stages);
 
+    //! The stage products of the Newton systems' Riccati recursion (GNRiccatiSolver's setting).
+    void setMatrixProducts(RiccatiProducts products) { riccati_.setMatrixProducts(products); }
+    bool usesSmallMatrixKernels() const { return riccati_.usesSmallMatrixKernels(); }
     IPMStatus getStatus() const { return status_; }
     int getIterations() const { return iterations_; }
     const IPMResiduals& getResiduals() const { return residuals_; }
@@ -122,7 +126,7 @@ private:
     std::vector<StateVectorT> pi_, rx_, dynamicsResidual_;
     std::vector<ControlVectorT> ru_;
     StateVectorT dpi_;
-    Eigen::MatrixXd WC_, WD_;
+    Eigen::MatrixXd WC_, WD_;  // C'W (n x ng), D'W (m x ng)
     Eigen::VectorXd gtmp_;
     StateVectorT solvedDx0_;
     bool haveSolution_ = false;

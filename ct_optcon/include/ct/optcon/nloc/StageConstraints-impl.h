@@ -21,7 +21,8 @@ StageConstraints<N, M>::StageConstraints(const ProblemT& problem, int K)
     : K_(K),
       inputBox_(cloneOf(problem.getInputBoxConstraints())),
       stateBox_(cloneOf(problem.getStateBoxConstraints())),
-      general_(cloneOf(problem.getGeneralConstraints())) {
+      general_(cloneOf(problem.getGeneralConstraints())),
+      soft_(problem.getSoftGeneralConstraints()) {
     zeroControl_ = ControlVectorT::Zero(problem.controlDim());
     indexRows();
 }
@@ -37,6 +38,7 @@ StageConstraints<N, M>::StageConstraints(const StageConstraints& other)
       stateColumnTerminal_(other.stateColumnTerminal_),
       ngIntermediate_(other.ngIntermediate_),
       ngTerminal_(other.ngTerminal_),
+      soft_(other.soft_),
       zeroControl_(other.zeroControl_) {}
 
 template <int N, int M>
@@ -67,8 +69,11 @@ template <int N, int M>
 void StageConstraints<N, M>::enable(LQOCProblem<N, M>& lq) const {
     if (hasBox())
         lq.enableBoxConstraints();
-    if (general_)
+    if (general_) {
         lq.enableGeneralConstraints(ngIntermediate_, ngTerminal_);
+        if (hasSoft())
+            lq.setSoftGeneralConstraints(soft_.Z, soft_.z, soft_.Z_f, soft_.z_f);
+    }
 }
 
 template <int N, int M>
@@ -126,11 +131,36 @@ void StageConstraints<N, M>::linearize(int k, double t, const StateVectorT& x,
 
 template <int N, int M>
 double StageConstraints<N, M>::rowsViolation(const Eigen::VectorXd& g, const Eigen::VectorXd& lb,
-                                             const Eigen::VectorXd& ub) {
+                                             const Eigen::VectorXd& ub, const Eigen::VectorXd& soft,
+                                             const Eigen::VectorXd& softLinear) {
     double v = 0.0;
+    const bool any = soft.size() > 0;
     for (Eigen::Index r = 0; r < g.size(); ++r)
-        v += std::max(0.0, std::max(g(r) - ub(r), lb(r) - g(r)));
+        if (!any || (soft(r) == 0.0 && softLinear(r) == 0.0))
+            v += std::max(0.0, std::max(g(r) - ub(r), lb(r) - g(r)));
     return v;
+}
+
+template <int N, int M>
+double StageConstraints<N, M>::softPenalty(int k, double t, const StateVectorT& x,
+                                           const ControlVectorT& u) {
+    const bool terminal = k == K_;
+    const Eigen::VectorXd &Z = softQuadratic(terminal), &z = softLinear(terminal);
+    if (!general_ || Z.size() == 0)
+        return 0.0;
+    ContainerT& c = *general_;
+    c.setCurrentStateAndControl(x, terminal ? zeroControl_ : u, t);
+    const Eigen::VectorXd& g = terminal ? c.evaluateTerminal() : c.evaluateIntermediate();
+    const Eigen::VectorXd& lb =
+        terminal ? c.getLowerBoundsTerminal() : c.getLowerBoundsIntermediate();
+    const Eigen::VectorXd& ub =
+        terminal ? c.getUpperBoundsTerminal() : c.getUpperBoundsIntermediate();
+    double penalty = 0.0;
+    for (Eigen::Index r = 0; r < g.size(); ++r) {
+        const double v = std::max(0.0, std::max(g(r) - ub(r), lb(r) - g(r)));
+        penalty += z(r) * v + 0.5 * Z(r) * v * v;
+    }
+    return penalty;
 }
 
 template <int N, int M>
@@ -151,8 +181,17 @@ double StageConstraints<N, M>::violation(int k, double t, const StateVectorT& x,
         add(*inputBox_);
     if (stateBox_ && k > 0)  // x_0 is given
         add(*stateBox_);
-    if (general_)
-        add(*general_);
+    if (general_) {
+        ContainerT& c = *general_;
+        c.setCurrentStateAndControl(x, terminal ? zeroControl_ : u, t);
+        if (terminal)
+            v += rowsViolation(c.evaluateTerminal(), c.getLowerBoundsTerminal(),
+                               c.getUpperBoundsTerminal(), softQuadratic(true), softLinear(true));
+        else
+            v += rowsViolation(c.evaluateIntermediate(), c.getLowerBoundsIntermediate(),
+                               c.getUpperBoundsIntermediate(), softQuadratic(false),
+                               softLinear(false));
+    }
     return v;
 }
 

@@ -15,6 +15,8 @@ namespace optcon {
  * state box and general constraint containers, their l1 violation at a stage, and their
  * linearisation into the bounds of stage k of the LQ subproblem, in the deviations dx, du:
  * box rows lb - x_j <= dx_j <= ub - x_j, general rows lb - g <= (dg/dx) dx + (dg/du) du <= ub - g.
+ * Soft general rows (the problem's setSoftGeneralConstraints) pass their weights to the LQ
+ * problem, leave the violation and add their penalty (softPenalty) to the stage cost instead.
  *
  * Box containers hold rows that each select one entry (checked by the problem's setters); rows
  * on the same entry combine to the tightest bounds. State bounds at stage 0 are left to the
@@ -44,13 +46,25 @@ public:
     //! The bounds of stage k (k = K: terminal) around (x, u) at time t.
     void linearize(int k, double t, const StateVectorT& x, const ControlVectorT& u,
                    LQOCProblem<STATE_DIM, CONTROL_DIM>& lq);
-    //! sum over the stage's rows of max(0, g - ub, lb - g); k = K uses the terminal rows.
+    //! sum over the stage's hard rows of max(0, g - ub, lb - g); k = K uses the terminal rows.
     double violation(int k, double t, const StateVectorT& x, const ControlVectorT& u);
+    bool hasSoft() const { return soft_.Z.size() + soft_.Z_f.size() > 0; }
+    //! sum over the stage's soft general rows of z v + Z v^2 / 2, v = max(0, g - ub, lb - g).
+    double softPenalty(int k, double t, const StateVectorT& x, const ControlVectorT& u);
 
 private:
     static std::unique_ptr<ContainerT> cloneOf(const std::shared_ptr<ContainerT>& c);
+    //! Row r's violation counts if counted(r) (all rows when counted is empty).
     static double rowsViolation(const Eigen::VectorXd& g, const Eigen::VectorXd& lb,
-                                const Eigen::VectorXd& ub);
+                                const Eigen::VectorXd& ub, const Eigen::VectorXd& soft = {},
+                                const Eigen::VectorXd& softLinear = {});
+    //! The stage's soft weights (Z, z), empty when none.
+    const Eigen::VectorXd& softQuadratic(bool terminal) const {
+        return terminal ? soft_.Z_f : soft_.Z;
+    }
+    const Eigen::VectorXd& softLinear(bool terminal) const {
+        return terminal ? soft_.z_f : soft_.z;
+    }
     //! Column of each row of a box container (from its sparsity pattern).
     void indexRows();
 
@@ -58,6 +72,7 @@ private:
     std::unique_ptr<ContainerT> inputBox_, stateBox_, general_;
     std::vector<int> inputColumn_, stateColumn_, stateColumnTerminal_;
     int ngIntermediate_ = 0, ngTerminal_ = 0;
+    SoftConstraintWeights soft_;
     ControlVectorT zeroControl_;
 };
 

@@ -56,13 +56,17 @@ void StageEvaluator<N, M>::propagate(int k, const StateVectorT& x, const Control
 template <int N, int M>
 double StageEvaluator<N, M>::stageCost(int k, const StateVectorT& x, const ControlVectorT& u) {
     cost_->setCurrentStateAndControl(x, u, costTimeOffset_ + k * settings_.dt);
-    return settings_.dt * cost_->evaluateIntermediate();
+    const double soft =
+        constraints_.hasSoft() ? constraints_.softPenalty(k, stageTime(k), x, u) : 0.0;
+    return settings_.dt * cost_->evaluateIntermediate() + soft;
 }
 
 template <int N, int M>
 double StageEvaluator<N, M>::finalCost(const StateVectorT& x) {
     cost_->setCurrentStateAndControl(x, zeroControl_, costTimeOffset_ + K_ * settings_.dt);
-    return cost_->evaluateTerminal();
+    const double soft =
+        constraints_.hasSoft() ? constraints_.softPenalty(K_, stageTime(K_), x, zeroControl_) : 0.0;
+    return cost_->evaluateTerminal() + soft;
 }
 
 template <int N, int M>

@@ -45,9 +45,9 @@ public:
 
     //! xNext = F(x, u) over stage k. Throws a ct::Error when the integration is not finite.
     void propagate(int k, const StateVectorT& x, const ControlVectorT& u, StateVectorT& xNext);
-    //! dt L(x, u, t_k).
+    //! dt L(x, u, t_k), plus the penalty of soft constraints violated at stage k.
     double stageCost(int k, const StateVectorT& x, const ControlVectorT& u);
-    //! Phi(x) at t_K.
+    //! Phi(x) at t_K, plus the penalty of soft terminal constraints violated.
     double finalCost(const StateVectorT& x);
     //! Stage k < K of the LQ subproblem around (x, u): A_k, B_k, b_k = d (the defect), and
     //! Q_k, P_k, R_k, q_k, r_k, c_k of dt L.

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "../constraint/ConstraintChecks.h"
 #include "../constraint/ConstraintContainerBase.h"
@@ -22,6 +25,12 @@ namespace optcon {
  * Usage: `class MyProblem : public ProblemConstraints<MyProblem, N, M>` constructed with
  * `ProblemConstraints<MyProblem, N, M>("MyProblem")`, whose verify() calls verifyConstraints(n, m).
  */
+//! Linear (z) and quadratic (Z) penalties on the violation of each general-constraint row, for
+//! the intermediate stages and (Z_f, z_f) the terminal one; empty: all rows hard.
+struct SoftConstraintWeights {
+    Eigen::VectorXd Z, z, Z_f, z_f;
+};
+
 template <typename Problem, int STATE_DIM, int CONTROL_DIM>
 class ProblemConstraints {
 public:
@@ -39,11 +48,37 @@ public:
         setBox(stateBox_, constraints, false, "setStateBoxConstraints",
                "the state box constraints");
     }
-    //! General constraints lb <= g(x, u, t) <= ub (null: none).
+    //! General constraints lb <= g(x, u, t) <= ub (null: none). Clears their soft weights.
     void setGeneralConstraints(const ConstraintPtr& constraints) {
         checkDims(constraints, "setGeneralConstraints", "the general constraints");
         general_ = constraints;
+        soft_ = SoftConstraintWeights();
     }
+    /**
+     * @brief Makes rows of the general constraints soft: a violation v >= 0 of row i at a stage
+     * costs z_i v + Z_i v^2 / 2 there (added to the stage's cost, not scaled by dt) instead of
+     * being forbidden; rows with Z_i = z_i = 0 stay hard. Z, z have one entry per intermediate
+     * row, Z_f, z_f one per terminal row. Requires the general constraints; the weights must be
+     * finite and >= 0 (a ct::Error names the first bad one; nothing changes then).
+     */
+    void setSoftGeneralConstraints(const Eigen::VectorXd& Z, const Eigen::VectorXd& z,
+                                   const Eigen::VectorXd& Z_f, const Eigen::VectorXd& z_f) {
+        const std::string where = std::string(owner_) + "::setSoftGeneralConstraints";
+        if (!general_)
+            throw ct::Error(where + ": set the general constraints first");
+        general_->initialize();
+        const Eigen::Index ni =
+            static_cast<Eigen::Index>(general_->getIntermediateConstraintsCount());
+        const Eigen::Index nt = static_cast<Eigen::Index>(general_->getTerminalConstraintsCount());
+        checkSoftWeights(Z, ni, where, "Z");
+        checkSoftWeights(z, ni, where, "z");
+        checkSoftWeights(Z_f, nt, where, "Z_f");
+        checkSoftWeights(z_f, nt, where, "z_f");
+        soft_ = SoftConstraintWeights{Z, z, Z_f, z_f};
+    }
+    bool hasSoftGeneralConstraints() const { return soft_.Z.size() + soft_.Z_f.size() > 0; }
+    //! The weights of setSoftGeneralConstraints (all empty: every row hard).
+    const SoftConstraintWeights& getSoftGeneralConstraints() const { return soft_; }
     const ConstraintPtr& getInputBoxConstraints() const { return inputBox_; }
     const ConstraintPtr& getStateBoxConstraints() const { return stateBox_; }
     const ConstraintPtr& getGeneralConstraints() const { return general_; }
@@ -75,6 +110,17 @@ protected:
     }
 
 private:
+    static void checkSoftWeights(const Eigen::VectorXd& w, Eigen::Index rows,
+                                 const std::string& where, const char* name) {
+        if (w.size() != rows)
+            throw ct::Error(where + ": " + name + " has " + std::to_string(w.size()) +
+                            " entries, the general constraints have " + std::to_string(rows) +
+                            " rows");
+        for (Eigen::Index i = 0; i < w.size(); ++i)
+            if (!std::isfinite(w(i)) || w(i) < 0.0)
+                throw ct::Error(where + ": " + name + "(" + std::to_string(i) +
+                                ") must be finite and >= 0, got " + std::to_string(w(i)));
+    }
     void checkDims(const ConstraintPtr& c, const char* setter, const char* which) const {
         if (!c)
             return;
@@ -92,6 +138,7 @@ private:
 
     const char* owner_;
     ConstraintPtr inputBox_, stateBox_, general_;
+    SoftConstraintWeights soft_;
 };
 
 }  // namespace optcon
