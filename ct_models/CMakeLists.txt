@@ -1,4 +1,5 @@
-ct_add_module(models src/ModelPaths.cpp src/HyQGenerated.cpp src/HyQNmpc.cpp src/HyQClosedLoop.cpp)
+ct_add_module(models src/ModelPaths.cpp src/HyQGenerated.cpp src/HyQNmpc.cpp src/HyQClosedLoop.cpp
+  src/HyQFrictionCone.cpp)
 target_link_libraries(ct_models PUBLIC ct_rbd)
 set(CT_MODELS_URDF_INSTALL_DIR ${CMAKE_INSTALL_FULL_DATADIR}/ct/urdf)
 target_compile_definitions(ct_models PRIVATE
@@ -18,5 +19,6 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
 endif()
 set(hyq_urdf ${CMAKE_CURRENT_SOURCE_DIR}/urdf/hyq.urdf)
 ct_generate_code(ct_models GENERATOR ct_models_codegen NAME ct_models_hyq_fd ARGS ${hyq_urdf} hyq_fd)
+ct_generate_code(ct_models GENERATOR ct_models_codegen NAME ct_models_hyq_contact ARGS ${hyq_urdf} hyq_contact)
 ct_generate_code(ct_models GENERATOR ct_models_codegen NAME ct_models_hyq_aba ARGS ${hyq_urdf} aba)
 ct_generate_code(ct_models GENERATOR ct_models_codegen NAME ct_models_hyq_rnea ARGS ${hyq_urdf} rnea)

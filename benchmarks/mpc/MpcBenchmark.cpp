@@ -14,7 +14,8 @@
 // at 0.5 s). The MPC's stages are explicit Euler (the default; rk4:1 for RK4). One benchmark
 // iteration is the whole closed loop; the counters are the medians over its cycles.
 // eigen_products:1 runs the Riccati pass on Eigen's products instead of the small-matrix kernels
-// (the baseline in the same run).
+// (the baseline in the same run). HyQ_MPC_K100/constrained_jump: the squat jump under torque and
+// joint limits and friction cones (below), against the unconstrained NMPC in the same run.
 #include <benchmark/benchmark.h>
 #include <ct/models/HyQClosedLoop.h>
 #include <ct/optcon/mpc/MPC.h>
@@ -87,6 +88,15 @@ BENCHMARK(BM_QuadrotorMpcCycle)
     ->Unit(benchmark::kMicrosecond);
 
 namespace {
+//! The closed loop's rates and the medians of the iteration's phases.
+void recordClosedLoop(benchmark::State& state, const ct::models::HyQClosedLoop::Result& r) {
+    state.counters["rate_hz_median"] = r.rateHzMedian;
+    state.counters["rate_hz_p99"] = r.rateHzP99;
+    state.counters["rollout_us"] = 1e6 * r.rolloutMedian;
+    state.counters["linearize_us"] = 1e6 * r.linearizationMedian;
+    state.counters["lq_us"] = 1e6 * r.lqSolveMedian;
+}
+
 void BM_HyQMpcClosedLoop(benchmark::State& state) {
     ct::models::HyQNmpcSettings settings;
     settings.nThreads = static_cast<int>(state.range(0));
@@ -103,12 +113,8 @@ void BM_HyQMpcClosedLoop(benchmark::State& state) {
     ct::models::HyQClosedLoop::Result r;
     for (auto _ : state)
         r = loop.run();
-    state.counters["rate_hz_median"] = r.rateHzMedian;
-    state.counters["rate_hz_p99"] = r.rateHzP99;
+    recordClosedLoop(state, r);
     state.counters["cycle_us_median"] = 1e6 / r.rateHzMedian;
-    state.counters["rollout_us"] = 1e6 * r.rolloutMedian;
-    state.counters["linearize_us"] = 1e6 * r.linearizationMedian;
-    state.counters["lq_us"] = 1e6 * r.lqSolveMedian;
     state.counters["linesearch_us"] = 1e6 * r.lineSearchMedian;
     state.counters["max_base_error_mm"] = 1e3 * r.maxBaseError;
     state.counters["missed_deadlines"] = r.missedDeadlines;
@@ -127,6 +133,53 @@ BENCHMARK(BM_HyQMpcClosedLoop)
     ->Args({1, 0, 1, 0})
     ->Args({2, 1, 1, 0})
     ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+namespace {
+// The squat jump with the robot's limits (example_hyq_nmpc's "limited" task): constraints:0 is the
+// unconstrained NMPC on the same scenario (the baseline of the same run), constraints:1 adds a
+// 75 Nm torque limit (below the unconstrained jump's peak of about 93 Nm), 2 also the URDF's joint
+// limits, 3 also the soft friction cones. The LQ column is then the interior point's solve.
+void BM_HyQMpcConstrained(benchmark::State& state) {
+    ct::models::HyQNmpcSettings settings;
+    settings.nThreads = static_cast<int>(state.range(0));
+    const int level = static_cast<int>(state.range(1));
+    settings.torqueLimits = level >= 1;
+    settings.torqueLimit = 75.0;
+    settings.jointLimits = level >= 2;
+    settings.frictionCone = level >= 3;
+    const ct::models::HyQNmpc nmpc(settings);
+    ct::models::HyQScenario scenario;
+    scenario.duration = 2.5;
+    scenario.pushTime = -1.0;
+    scenario.squatStart = 0.3;
+    scenario.squatEnd = scenario.jumpTime = 1.0;
+    scenario.squatDepth = 0.1;
+    ct::models::HyQClosedLoop loop(nmpc, scenario);
+    ct::models::HyQClosedLoop::Result r;
+    for (auto _ : state)
+        r = loop.run();
+    recordClosedLoop(state, r);
+    state.counters["max_torque_nm"] = r.maxTorque;
+    state.counters["torque_violation_nm"] = r.maxTorqueViolation;
+    state.counters["flight_ms"] = 1e3 * r.longestFlight;
+    state.counters["failures"] = r.failures;
+}
+}  // namespace
+
+BENCHMARK(BM_HyQMpcConstrained)
+    ->Name("HyQ_MPC_K100/constrained_jump")
+    ->ArgNames({"threads", "constraints"})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({1, 3})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({2, 2})
+    ->Args({2, 3})
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(false)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

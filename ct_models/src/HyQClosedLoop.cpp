@@ -40,7 +40,8 @@ std::string HyQClosedLoop::Result::summaryLine() const {
     std::ostringstream os;
     os << std::fixed << std::setprecision(1) << "nmpc: rate_hz_median=" << rateHzMedian
        << " rate_hz_p99=" << rateHzP99 << std::setprecision(4)
-       << " max_base_error_m=" << maxBaseError << " missed_deadlines=" << missedDeadlines;
+       << " max_base_error_m=" << maxBaseError << " missed_deadlines=" << missedDeadlines
+       << std::setprecision(3) << " max_torque_violation_nm=" << maxTorqueViolation;
     return os.str();
 }
 
@@ -145,6 +146,9 @@ HyQClosedLoop::Result HyQClosedLoop::run() {
         plant->computeControlledDynamics(y, 0.0, u, dy);
     };
     Eigen::Matrix<double, 36, 1> k1, k2, k3, k4;
+    const Eigen::VectorXd limit = nmpc_.settings().torqueLimits
+                                      ? nmpc_.jointTorqueLimits()
+                                      : Eigen::VectorXd(HyQ::model().jointEffortLimits());
     for (int c = 0; c < cycles; ++c) {
         const double t = c * dt;
         if (!pushed && scenario_.pushTime >= 0.0 && t >= scenario_.pushTime) {
@@ -179,7 +183,10 @@ HyQClosedLoop::Result HyQClosedLoop::run() {
         for (int i = 0; i < scenario_.plantSubsteps; ++i) {
             xDyn = x;
             policy.computeControl(xDyn, t + i * h - tPolicy, uDyn);
-            u = uDyn;
+            result.maxTorque = std::max(result.maxTorque, uDyn.cwiseAbs().maxCoeff());
+            result.maxTorqueViolation = std::max(
+                result.maxTorqueViolation, (uDyn.cwiseAbs() - limit).cwiseMax(0.0).maxCoeff());
+            u = uDyn.cwiseMax(-limit).cwiseMin(limit);  // the actuators saturate
             if (i == 0) {
                 s.u = u;
                 f(x, k1);
@@ -201,7 +208,6 @@ HyQClosedLoop::Result HyQClosedLoop::run() {
         result.maxTiltRad = std::max(result.maxTiltRad, x.head<2>().cwiseAbs().maxCoeff());
         result.finalBaseError = (x.segment<3>(3) - pRef).norm();
         result.apexHeight = std::max(result.apexHeight, x(5) - standingHeight);
-        result.maxTorque = std::max(result.maxTorque, s.u.cwiseAbs().maxCoeff());
         bool airborne = true;
         for (const Eigen::Vector3d& fc : s.contactForces)
             airborne = airborne && fc.norm() < 1.0;

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "ct_models_hyq_aba.h"
+#include "ct_models_hyq_contact.h"
 #include "ct_models_hyq_fd.h"
 #include "ct_models_hyq_rnea.h"
 
@@ -82,6 +83,44 @@ template class HyQLinearizerT<36, 12>;
 template class HyQLinearizerT<Eigen::Dynamic, Eigen::Dynamic>;
 template class HyQGeneratedSystem<36, 12>;
 template class HyQGeneratedSystem<Eigen::Dynamic, Eigen::Dynamic>;
+
+HyQContactForces::HyQContactForces()
+    : x_(Eigen::Matrix<double, 36, 1>::Zero()),
+      f_(Forces::Zero()),
+      J_(Jacobian::Zero()),
+      pattern_(Eigen::Matrix<bool, 12, 36>::Constant(false)),
+      work_(Eigen::VectorXd::Zero(std::max({ct_models_hyq_contact_forward_work_size(),
+                                            ct_models_hyq_contact_jacobian_work_size(), 1}))),
+      nonZeros_(Eigen::VectorXd::Zero(std::max(int(ct_models_hyq_contact_jacobian_nnz), 1))) {
+    static_assert(ct_models_hyq_contact_input_dim == 36 && ct_models_hyq_contact_output_dim == 12,
+                  "the generated HyQ contact code has unexpected dimensions");
+    for (int e = 0; e < ct_models_hyq_contact_jacobian_nnz; ++e)
+        pattern_(ct_models_hyq_contact_jacobian_rows[e], ct_models_hyq_contact_jacobian_cols[e]) =
+            true;
+}
+
+void HyQContactForces::load(const Eigen::Ref<const Eigen::VectorXd>& x, const char* who) {
+    core::checkSize(x, kStates, who, "state x");
+    core::checkFinite(x, who, "state x");
+    x_ = x;
+}
+
+const HyQContactForces::Forces& HyQContactForces::forces(
+    const Eigen::Ref<const Eigen::VectorXd>& x) {
+    load(x, "HyQContactForces::forces");
+    ct_models_hyq_contact_forward(x_.data(), f_.data(), work_.data());
+    return f_;
+}
+
+const HyQContactForces::Jacobian& HyQContactForces::jacobian(
+    const Eigen::Ref<const Eigen::VectorXd>& x) {
+    load(x, "HyQContactForces::jacobian");
+    ct_models_hyq_contact_jacobian(x_.data(), nonZeros_.data(), work_.data());
+    for (int e = 0; e < ct_models_hyq_contact_jacobian_nnz; ++e)
+        J_(ct_models_hyq_contact_jacobian_rows[e], ct_models_hyq_contact_jacobian_cols[e]) =
+            nonZeros_(e);
+    return J_;
+}
 
 HyQGeneratedDynamics::HyQGeneratedDynamics()
     : work_(Eigen::VectorXd::Zero(std::max(

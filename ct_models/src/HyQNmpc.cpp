@@ -1,6 +1,9 @@
 #include <ct/models/HyQ.h>
+#include <ct/models/HyQFrictionCone.h>
 #include <ct/models/HyQGenerated.h>
 #include <ct/models/HyQNmpc.h>
+#include <ct/optcon/constraint/term/ControlInputConstraint.h>
+#include <ct/optcon/constraint/term/StateConstraint.h>
 #include <ct/optcon/costfunction/term/TermQuadTracking.h>
 #include <ct/optcon/costfunction/term/TermQuadratic.h>
 #include <ct/rbd/algorithm/Kinematics.h>
@@ -37,6 +40,22 @@ void HyQNmpcSettings::validate() const {
     if (nThreads < 1)
         throw ct::Error("HyQNmpcSettings: nThreads must be at least 1, got " +
                         std::to_string(nThreads));
+    if (!(torqueLimit >= 0.0) || !std::isfinite(torqueLimit))
+        throw ct::Error(
+            "HyQNmpcSettings: torqueLimit must be >= 0 (0: the URDF's) and finite, got " +
+            std::to_string(torqueLimit));
+    requirePositive(frictionCoefficient, "frictionCoefficient");
+    if (!(frictionConeLinearPenalty >= 0.0 && frictionConeQuadraticPenalty >= 0.0) ||
+        !std::isfinite(frictionConeLinearPenalty) || !std::isfinite(frictionConeQuadraticPenalty) ||
+        frictionConeLinearPenalty + frictionConeQuadraticPenalty == 0.0)
+        throw ct::Error(
+            "HyQNmpcSettings: the friction cone's penalties must be finite, >= 0 and not both 0 "
+            "(the cone is soft), got " +
+            std::to_string(frictionConeLinearPenalty) + " and " +
+            std::to_string(frictionConeQuadraticPenalty));
+    if (ipmIterations < 1)
+        throw ct::Error("HyQNmpcSettings: ipmIterations must be at least 1, got " +
+                        std::to_string(ipmIterations));
     const double stages = horizon / dt;
     if (std::abs(stages - std::round(stages)) > 1e-9 * stages || std::round(stages) < 1)
         throw ct::Error("HyQNmpcSettings: horizon / dt must be a positive integer, got " +
@@ -177,8 +196,73 @@ HyQNmpc::Problem HyQNmpc::problem(const Eigen::VectorXd& x0,
                                   const std::shared_ptr<Cost>& cost) const {
     if (!cost)
         throw ct::Error("HyQNmpc::problem: the cost is null");
-    return Problem(settings_.horizon, x0, std::make_shared<HyQGeneratedSystem<Dyn, Dyn>>(), cost,
-                   std::make_shared<HyQLinearizerT<Dyn, Dyn>>());
+    Problem p(settings_.horizon, x0, std::make_shared<HyQGeneratedSystem<Dyn, Dyn>>(), cost,
+              std::make_shared<HyQLinearizerT<Dyn, Dyn>>());
+    p.setInputBoxConstraints(inputBoxConstraints());
+    p.setStateBoxConstraints(stateBoxConstraints());
+    if (const auto general = generalConstraints()) {
+        p.setGeneralConstraints(general);
+        const int rows = HyQFrictionCone::kRows;
+        p.setSoftGeneralConstraints(
+            Eigen::VectorXd::Constant(rows, settings_.frictionConeQuadraticPenalty),
+            Eigen::VectorXd::Constant(rows, settings_.frictionConeLinearPenalty),
+            Eigen::VectorXd(0), Eigen::VectorXd(0));
+    }
+    return p;
+}
+
+bool HyQNmpc::constrained() const {
+    return settings_.torqueLimits || settings_.jointLimits || settings_.frictionCone;
+}
+
+Eigen::VectorXd HyQNmpc::jointTorqueLimits() const {
+    if (settings_.torqueLimit > 0.0)
+        return Eigen::VectorXd::Constant(12, settings_.torqueLimit);
+    const Eigen::VectorXd effort = HyQ::model().jointEffortLimits();
+    if (!effort.allFinite())
+        throw ct::Error("HyQNmpc: the URDF gives no effort limit for some joint; set torqueLimit");
+    return effort;
+}
+
+void HyQNmpc::jointPositionLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
+    const rbd::RigidBodyModel<double> model = HyQ::model();
+    lower = model.jointLowerLimits();
+    upper = model.jointUpperLimits();
+}
+
+std::shared_ptr<HyQNmpc::Constraints> HyQNmpc::inputBoxConstraints() const {
+    if (!settings_.torqueLimits)
+        return nullptr;
+    const Eigen::VectorXd limit = jointTorqueLimits();
+    auto c = std::make_shared<Constraints>(36, 12);
+    c->addIntermediateConstraint(std::make_shared<optcon::ControlInputConstraint<Dyn, Dyn>>(
+                                     -limit, limit, Eigen::VectorXi::Ones(12), 36),
+                                 false);
+    return c;
+}
+
+std::shared_ptr<HyQNmpc::Constraints> HyQNmpc::stateBoxConstraints() const {
+    if (!settings_.jointLimits)
+        return nullptr;
+    Eigen::VectorXd lower, upper;
+    jointPositionLimits(lower, upper);
+    Eigen::VectorXi joints = Eigen::VectorXi::Zero(36);
+    joints.segment<12>(6).setOnes();  // the joint angles are states 6 - 17
+    auto c = std::make_shared<Constraints>(36, 12);
+    auto term = std::make_shared<optcon::StateConstraint<Dyn, Dyn>>(lower, upper, joints, 12);
+    c->addIntermediateConstraint(term, false);
+    c->addTerminalConstraint(std::shared_ptr<optcon::StateConstraint<Dyn, Dyn>>(term->clone()),
+                             false);
+    return c;
+}
+
+std::shared_ptr<HyQNmpc::Constraints> HyQNmpc::generalConstraints() const {
+    if (!settings_.frictionCone)
+        return nullptr;
+    auto c = std::make_shared<Constraints>(36, 12);
+    c->addIntermediateConstraint(std::make_shared<HyQFrictionCone>(settings_.frictionCoefficient),
+                                 false);
+    return c;
 }
 
 optcon::NLOptConSettings HyQNmpc::solverSettings() const {
@@ -200,6 +284,12 @@ optcon::NLOptConSettings HyQNmpc::solverSettings() const {
     s.lineSearchSettings.type = settings_.lineSearch ? optcon::LineSearchSettings::TYPE::SIMPLE
                                                      : optcon::LineSearchSettings::TYPE::NONE;
     s.printSummary = false;
+    if (constrained()) {
+        s.lqocp_solver = optcon::NLOptConSettings::IPM_SOLVER;
+        s.lqoc_solver_settings.num_lqoc_iterations = settings_.ipmIterations;
+        s.lqoc_solver_settings.ipm.resolveForNewInitialState =
+            settings_.ipmResolveForNewInitialState;
+    }
     return s;
 }
 
@@ -219,7 +309,13 @@ std::unique_ptr<HyQNmpc::Mpc> HyQNmpc::makeMpc(const Eigen::VectorXd& x0) const 
 std::unique_ptr<HyQNmpc::Mpc> HyQNmpc::makeMpc(const Eigen::VectorXd& x0,
                                                const std::shared_ptr<Cost>& cost) const {
     auto mpc = std::make_unique<Mpc>(problem(x0, cost), solverSettings(), mpcSettings());
-    if (settings_.riccatiProducts != optcon::RiccatiProducts::Auto) {
+    if (settings_.riccatiProducts != optcon::RiccatiProducts::Auto && constrained()) {
+        optcon::RiccatiIPMSettings ipm = solverSettings().lqoc_solver_settings.ipmSettings();
+        ipm.warmStart = true;
+        auto solver = std::make_shared<optcon::RiccatiIPMSolver<Dyn, Dyn>>(ipm);
+        solver->setMatrixProducts(settings_.riccatiProducts);
+        mpc->getSolver().setLQSolver(solver);
+    } else if (settings_.riccatiProducts != optcon::RiccatiProducts::Auto) {
         auto riccati = std::make_shared<optcon::GNRiccatiSolver<Dyn, Dyn>>();
         riccati->setMatrixProducts(settings_.riccatiProducts);
         mpc->getSolver().setLQSolver(riccati);

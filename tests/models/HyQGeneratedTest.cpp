@@ -7,16 +7,12 @@
 #include <ct/models/HyQGenerated.h>
 #include <random>
 
+#include "RandomNear.h"
+
 using namespace ct::models;
 
 namespace {
-Eigen::VectorXd randomNear(const Eigen::VectorXd& center, double scale, std::mt19937& rng) {
-    std::uniform_real_distribution<double> d(-scale, scale);
-    Eigen::VectorXd x = center;
-    for (int i = 0; i < x.size(); ++i)
-        x(i) += d(rng);
-    return x;
-}
+using ct_test::randomNear;
 }  // namespace
 
 TEST(HyQGenerated, LinearizationWithContactsEqualsAD) {

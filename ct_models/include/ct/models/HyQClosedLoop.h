@@ -58,12 +58,17 @@ public:
         double maxTiltRad = 0.0;      //!< the largest |roll| or |pitch|
         double longestFlight = 0.0;   //!< s, the longest time with no foot loaded (all < 1 N)
         double apexHeight = 0.0;      //!< m, the trunk's highest point above the standing height
-        double maxTorque = 0.0;       //!< Nm, the largest |tau| applied
+        double maxTorque = 0.0;       //!< Nm, the largest |tau| commanded (every plant step)
+        //! Nm, the largest amount by which a commanded |tau_j| exceeded the joint's limit (the
+        //! NMPC's limit when torqueLimits is on, else the URDF's effort limit); the plant's
+        //! actuators saturate at the limit.
+        double maxTorqueViolation = 0.0;
         int missedDeadlines = 0, failures = 0, cycles = 0;
         //! Medians over the cycles (s) of the iteration's phases.
         double rolloutMedian = 0.0, linearizationMedian = 0.0, lqSolveMedian = 0.0,
                lineSearchMedian = 0.0;
-        //! "nmpc: rate_hz_median=... rate_hz_p99=... max_base_error_m=... missed_deadlines=..."
+        //! "nmpc: rate_hz_median=... rate_hz_p99=... max_base_error_m=... missed_deadlines=...
+        //! max_torque_violation_nm=..."
         std::string summaryLine() const;
     };
 

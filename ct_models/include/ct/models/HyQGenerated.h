@@ -65,6 +65,35 @@ extern template class HyQGeneratedSystem<36, 12>;
 extern template class HyQGeneratedSystem<Eigen::Dynamic, Eigen::Dynamic>;
 
 /**
+ * @brief HyQ's four foot contact forces (world frame; LF, LH, RF, RH, each x, y, z) as a function
+ * of the state, f(x) in R^12 and df/dx (12 x 36), from ahead-of-time generated code: the forces
+ * HyQ::system() applies (contactForces(), to rounding), without the dynamics.
+ * Usage: `HyQContactForces c; const auto& f = c.forces(x); const auto& J = c.jacobian(x);`
+ */
+class HyQContactForces {
+public:
+    using Forces = Eigen::Matrix<double, 12, 1>;
+    using Jacobian = Eigen::Matrix<double, 12, 36>;
+
+    HyQContactForces();
+    //! f(x); throws a ct::Error unless x has 36 finite entries.
+    const Forces& forces(const Eigen::Ref<const Eigen::VectorXd>& x);
+    //! df/dx at x (the structural zeros included); the same checks.
+    const Jacobian& jacobian(const Eigen::Ref<const Eigen::VectorXd>& x);
+    //! The structural non-zeros of df/dx: true where an entry can be non-zero.
+    const Eigen::Matrix<bool, 12, 36>& sparsity() const { return pattern_; }
+
+private:
+    void load(const Eigen::Ref<const Eigen::VectorXd>& x, const char* who);
+
+    Eigen::Matrix<double, 36, 1> x_;
+    Forces f_;
+    Jacobian J_;
+    Eigen::Matrix<bool, 12, 36> pattern_;
+    Eigen::VectorXd work_, nonZeros_;
+};
+
+/**
  * @brief HyQ's floating-base ABA and RNEA from ahead-of-time generated code, with the input
  * layouts of ct::rbd::GeneratedDynamics (48 inputs, 18 outputs each).
  * Usage: `ct::models::HyQGeneratedDynamics d; d.forwardDynamics(in, out);`

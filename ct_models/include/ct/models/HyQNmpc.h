@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include <ct/optcon/constraint/ConstraintContainerAnalytical.h>
 #include <ct/optcon/costfunction/CostFunctionAnalytical.h>
 #include <ct/optcon/mpc/MPC.h>
 #include <ct/optcon/nloc/NLOptConSolver.h>
@@ -42,6 +43,22 @@ struct HyQNmpcSettings {
     //! AVX-512 small-matrix kernels where the CPU has them.
     optcon::RiccatiProducts riccatiProducts = optcon::RiccatiProducts::Auto;
 
+    // Constraints, all off by default. Any of them makes each cycle's LQ subproblem a QP, solved
+    // by the interior point (RiccatiIPMSolver) warm-started from the last cycle's multipliers.
+    bool torqueLimits = false;  //!< |tau_j| <= the joint's limit (a box on the inputs)
+    double torqueLimit = 0.0;   //!< Nm for every joint; 0 takes each joint's URDF effort limit
+    bool jointLimits = false;   //!< the URDF's joint position limits (a box on the states)
+    //! |f_x|, |f_y| <= mu f_z at every foot (HyQFrictionCone), soft: a violation of v newtons at
+    //! a stage costs frictionConeLinearPenalty v + frictionConeQuadraticPenalty v^2 / 2.
+    bool frictionCone = false;
+    double frictionCoefficient = 0.7;
+    double frictionConeLinearPenalty = 1e-2;
+    double frictionConeQuadraticPenalty = 1e-3;
+    //! Interior-point iterations per cycle (NLOptConSettings' num_lqoc_iterations).
+    int ipmIterations = 1;
+    //! The feedback phase's new x_0: re-solve the QP (true) or take the IPM's affine policy.
+    bool ipmResolveForNewInitialState = false;
+
     //! Throws a ct::Error naming the first bad value.
     void validate() const;
 };
@@ -53,6 +70,8 @@ struct HyQNmpcSettings {
  * iteration per cycle (real-time iteration) in the dynamic-size solver of libct_optcon.
  *
  * The reference is an equilibrium: standing (x_eq, u_eq), or a squat (squatEquilibrium()).
+ * Torque limits, joint limits and the feet's friction cones can be switched on in the settings;
+ * then each cycle solves a QP by a warm-started interior point.
  * Usage: `HyQNmpc nmpc; auto mpc = nmpc.makeMpc(x0); mpc->setInitialGuess(nmpc.standingGuess());`
  */
 class HyQNmpc {
@@ -63,6 +82,7 @@ public:
     using Mpc = optcon::MPC<Solver>;
     using Policy = core::StateFeedbackController<Dyn, Dyn>;
     using Cost = optcon::CostFunctionAnalytical<Dyn, Dyn>;
+    using Constraints = optcon::ConstraintContainerAnalytical<Dyn, Dyn>;
 
     //! A state and input at which HyQ rests on its four feet: f(x_eq, u_eq) = 0.
     struct Equilibrium {
@@ -105,6 +125,17 @@ public:
                                  const std::shared_ptr<Cost>& cost) const;
     //! K stages of (x_eq, u_eq) with zero gains.
     Policy standingGuess() const;
+
+    //! Whether any constraint of the settings is on.
+    bool constrained() const;
+    //! Each joint's torque limit (Nm): settings().torqueLimit, or the URDF's effort limits.
+    Eigen::VectorXd jointTorqueLimits() const;
+    //! The URDF's joint position limits (rad), lower and upper.
+    static void jointPositionLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper);
+    //! The constraint containers of the settings (null where that kind is off).
+    std::shared_ptr<Constraints> inputBoxConstraints() const;
+    std::shared_ptr<Constraints> stateBoxConstraints() const;
+    std::shared_ptr<Constraints> generalConstraints() const;
 
 private:
     //! The diagonal stage weights Q (36 x 36) and R (12 x 12).
