@@ -446,6 +446,36 @@ TEST(ConstraintContainer, BadInputThrows) {
                     "not finite");
 }
 
+TEST(ConstraintContainer, TheSamePointIsEvaluatedOnce) {
+    struct Counting : ConstraintBase<4, 2> {
+        int* calls;
+        explicit Counting(int* c) : ConstraintBase<4, 2>(4, 2, "counting"), calls(c) {
+            setBounds(vec({0}), vec({1}));
+        }
+        Counting* clone() const override { return new Counting(*this); }
+        VectorXs evaluate(const StateVectorT& x, const ControlVectorT& u, double t) override {
+            ++*calls;
+            return vec({x(0) + u(1) + t});
+        }
+    };
+    int calls = 0;
+    ConstraintContainerAnalytical<4, 2> c;
+    c.addIntermediateConstraint(std::make_shared<Counting>(&calls));
+    c.setCurrentStateAndControl(Vec4(1, 2, 3, 4), Vec2(0.5, 0.25), 0.5);
+    EXPECT_EQ(c.evaluateIntermediate(), vec({1.75}));
+    c.setCurrentStateAndControl(Vec4(1, 2, 3, 4), Vec2(0.5, 0.25), 0.5);
+    EXPECT_EQ(c.evaluateIntermediate(), vec({1.75}));
+    EXPECT_EQ(calls, 1);
+    // Any change of x, u or t is a new point.
+    c.setCurrentStateAndControl(Vec4(2, 2, 3, 4), Vec2(0.5, 0.25), 0.5);
+    EXPECT_EQ(c.evaluateIntermediate(), vec({2.75}));
+    c.setCurrentStateAndControl(Vec4(2, 2, 3, 4), Vec2(0.5, 0.5), 0.5);
+    EXPECT_EQ(c.evaluateIntermediate(), vec({3.0}));
+    c.setCurrentStateAndControl(Vec4(2, 2, 3, 4), Vec2(0.5, 0.5), 1.0);
+    EXPECT_EQ(c.evaluateIntermediate(), vec({3.5}));
+    EXPECT_EQ(calls, 4);
+}
+
 TEST(ConstraintContainer, AddingATermAfterInitializeReinitializes) {
     ConstraintContainerAnalytical<4, 2> analytical;
     ConstraintContainerAD<4, 2> ad;

@@ -457,6 +457,51 @@ TEST(RiccatiIPMSolver, KernelAndEigenProductsAgreeWithGeneralRows) {
     EXPECT_LT(maxDifference(eigen, fast, K), 1e-8);
 }
 
+TEST(RiccatiIPMSolver, StagewisePassEqualsSolve) {
+    // beginBackwardPass, backwardStage(K-1 .. 0), endBackwardPass (the shooting solvers'
+    // pipeline) against solve(), cold and warm, with every kind of row.
+    const int n = 5, m = 2, K = 12;
+    auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(K, n, m, 52u);
+    const auto feasible = boxAroundHalf(*p, 0.5, 0.5);
+    p->enableGeneralConstraints(2, 1);
+    std::mt19937 gen(8);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    for (int k = 0; k <= K; ++k) {
+        const int ng = p->getNumberOfGeneralConstraints(k);
+        p->C_[k] = Eigen::MatrixXd::NullaryExpr(ng, n, [&] { return d(gen); });
+        if (k < K)
+            p->D_[k] = Eigen::MatrixXd::NullaryExpr(ng, m, [&] { return d(gen); });
+        const Eigen::VectorXd y = p->C_[k] * feasible[k];
+        p->d_lb_[k] = y.array() - 0.05;
+        p->d_ub_[k] = y.array() + 0.03;
+    }
+    p->setSoftGeneralConstraints(Eigen::VectorXd::Constant(2, 3.0), Eigen::VectorXd::Zero(2),
+                                 Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
+    RiccatiIPMSettings s = tightSettings();
+    s.warmStart = true;
+    RiccatiIPMSolver<Eigen::Dynamic, Eigen::Dynamic> whole(s), staged(s);
+    ASSERT_TRUE(staged.supportsStagewiseBackwardPass());
+    whole.setProblem(p);
+    staged.setProblem(p);
+    for (int round = 0; round < 2; ++round) {  // cold, then warm from the last solution
+        whole.solve();
+        staged.beginBackwardPass();
+        for (int k = K - 1; k >= 0; --k)
+            staged.backwardStage(k);
+        staged.endBackwardPass();
+        ASSERT_EQ(staged.getStatus(), IPMStatus::CONVERGED) << staged.report();
+        EXPECT_EQ(staged.getIterations(), whole.getIterations()) << "round " << round;
+        EXPECT_LT(maxDifference(staged, whole, K), 1e-12) << "round " << round;
+        for (int k = 0; k < K; ++k)
+            EXPECT_LT((staged.getFeedback()[k] - whole.getFeedback()[k]).cwiseAbs().maxCoeff(),
+                      1e-10);
+        if (round == 0)
+            expectOptimal(staged, *p);
+        for (auto& q : p->qv_)  // a new problem for the warm round
+            q *= 1.1;
+    }
+}
+
 TEST(RiccatiIPMSolver, PolicyReproducesTheSolution) {
     auto p = randomProblem<4, 2>(10, 4, 2, 31u);
     boxAroundHalf(*p, 0.5, 0.5);

@@ -152,18 +152,27 @@ TEST(ConstrainedSolver, InactiveBoundsGiveTheUnconstrainedIterates) {
 }
 
 TEST(ConstrainedSolver, TwoThreadsEqualOne) {
+    // One thread; two with the interior point's stage-wise pass behind the linearisation
+    // (the pipeline); two without it.
     std::vector<double> costs;
-    for (int threads : {1, 2}) {
+    std::vector<ct::core::ControlVectorArray<1>> controls;
+    for (int variant = 0; variant < 3; ++variant) {
         Problem problem = ct_test::pendulumProblem(kK * kDt);
         problem.setInputBoxConstraints(torqueLimit(3.0));
         NLOptConSettings s = settingsFor(NLOptConSettings::GNMS, 1);
-        s.nThreads = threads;
+        s.nThreads = variant == 0 ? 1 : 2;
+        s.pipelineBackwardPass = variant == 1;
         NLOptConSolver<2, 1> solver(problem, s);
         solver.setInitialGuess(ct_test::pendulumGuess(kK, kDt, true));
         EXPECT_TRUE(solver.solve()) << solver.summary();
         costs.push_back(solver.getCost());
+        controls.push_back(solver.getControls());
     }
-    EXPECT_NEAR(costs[0], costs[1], 1e-10 * costs[0]);
+    for (int variant = 1; variant < 3; ++variant) {
+        EXPECT_NEAR(costs[variant], costs[0], 1e-10 * costs[0]) << variant;
+        for (int k = 0; k < kK; ++k)
+            EXPECT_NEAR(controls[variant][k](0), controls[0][k](0), 1e-9) << variant << " " << k;
+    }
 }
 
 TEST(ConstrainedSolver, SettingsSelectTheLQSolver) {

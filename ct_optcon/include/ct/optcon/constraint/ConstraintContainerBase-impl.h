@@ -190,6 +190,10 @@ void ConstraintContainerBase<N, M>::setCurrentStateAndControl(const StateVectorT
     core::checkFinite(u, where, "u");
     if (!std::isfinite(t))
         throw ct::Error(std::string(where) + ": t is not finite");
+    // The same point again (a rollout's cost and its violation at one stage): the values and
+    // Jacobians computed for it stay valid.
+    if (pointSet_ && t == t_ && x == x_ && u == u_)
+        return;
     x_ = x;
     u_ = u;
     t_ = t;

@@ -79,6 +79,8 @@ public:
         throw ct::Error("LQOCSolver: this solver has no stage-wise backward pass (call solve())");
     }
     virtual void backwardStage(int /*k*/) { beginBackwardPass(); }
+    //! After backwardStage(0): what solve() does after its backward pass (nothing, for Riccati).
+    virtual void endBackwardPass() {}
 
     const std::vector<StateVectorT>& getSolutionState() const { return x_sol_; }
     const std::vector<ControlVectorT>& getSolutionControl() const { return u_sol_; }

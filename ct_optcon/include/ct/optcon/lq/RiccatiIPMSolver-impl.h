@@ -125,24 +125,38 @@ void RiccatiIPMSolver<N, M>::fail(IPMStatus status, const std::string& what) {
 
 template <int N, int M>
 void RiccatiIPMSolver<N, M>::loadBounds() {
+    for (int k = 0; k <= this->problem_->getNumberOfStages(); ++k)
+        loadStageBounds(k);
+    countPairs();
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::countPairs() {
+    double pairs = 0.0;
+    for (Eigen::Index r = 0; r < numRows_; ++r)
+        pairs += (hasLower_(r) + hasUpper_(r)) * (isSoft_(r) != 0.0 ? 2.0 : 1.0);
+    numPairs_ = static_cast<int>(pairs);
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::loadStageBounds(int k) {
     const auto& p = *this->problem_;
     const int n = p.stateDim(), m = p.controlDim(), K = p.getNumberOfStages();
     const bool box = p.isBoxConstrained();
     const bool softBox = p.hasSoftBoxConstraints(), softGeneral = p.hasSoftGeneralConstraints();
-    numPairs_ = 0;
-    auto setRow = [&](int r, double lo, double hi, double Z, double z, int k, const char* kind,
+    auto setRow = [&](int r, double lo, double hi, double Z, double z, int stage, const char* kind,
                       int index) {
         if (std::isnan(lo) || std::isnan(hi) || lo > hi || lo == ipm_detail::kInf ||
             hi == -ipm_detail::kInf) {
             std::ostringstream os;
-            os << "infeasible " << kind << " bounds at stage " << k << ", index " << index
+            os << "infeasible " << kind << " bounds at stage " << stage << ", index " << index
                << ": lower " << lo << ", upper " << hi;
             fail(IPMStatus::INFEASIBLE, os.str());
         }
         if (!(Z >= 0.0) || !(z >= 0.0) || !std::isfinite(Z) || !std::isfinite(z)) {
             std::ostringstream os;
-            os << "soft-constraint weights of the " << kind << " bound at stage " << k << ", index "
-               << index << " must be finite and >= 0, got Z = " << Z << ", z = " << z;
+            os << "soft-constraint weights of the " << kind << " bound at stage " << stage
+               << ", index " << index << " must be finite and >= 0, got Z = " << Z << ", z = " << z;
             throw ct::Error("RiccatiIPMSolver: " + os.str());
         }
         lb_(r) = lo;
@@ -153,9 +167,8 @@ void RiccatiIPMSolver<N, M>::loadBounds() {
         isSoft_(r) = soft ? 1.0 : 0.0;
         softZ_(r) = soft ? Z : 0.0;
         softz_(r) = soft ? z : 0.0;
-        numPairs_ += static_cast<int>((hasLower_(r) + hasUpper_(r)) * (soft ? 2.0 : 1.0));
     };
-    for (int k = 0; k <= K; ++k) {
+    {
         const std::size_t i = static_cast<std::size_t>(k);
         int r = rowBegin(k);
         for (int j = 0; j < n; ++j, ++r) {
@@ -195,48 +208,55 @@ void RiccatiIPMSolver<N, M>::loadBounds() {
 }
 
 template <int N, int M>
-void RiccatiIPMSolver<N, M>::rowValues() {
+void RiccatiIPMSolver<N, M>::stageRowValues(int k) {
     const auto& p = *this->problem_;
     const int n = p.stateDim(), m = p.controlDim(), K = p.getNumberOfStages();
-    for (int k = 0; k <= K; ++k) {
-        const std::size_t i = static_cast<std::size_t>(k);
-        const int r0 = rowBegin(k);
-        y_.segment(r0, n) = this->x_sol_[i];
-        int r = r0 + n;
-        if (k < K) {
-            y_.segment(r, m) = this->u_sol_[i];
-            r += m;
-        }
-        const int ng = generalRows_[i];
-        if (ng > 0) {
-            auto yg = y_.segment(r, ng);
-            yg.noalias() = p.C_[i] * this->x_sol_[i];
-            if (k < K)
-                yg.noalias() += p.D_[i] * this->u_sol_[i];
-        }
+    const std::size_t i = static_cast<std::size_t>(k);
+    const int r0 = rowBegin(k);
+    y_.segment(r0, n) = this->x_sol_[i];
+    int r = r0 + n;
+    if (k < K) {
+        y_.segment(r, m) = this->u_sol_[i];
+        r += m;
+    }
+    const int ng = generalRows_[i];
+    if (ng > 0) {
+        auto yg = y_.segment(r, ng);
+        yg.noalias() = p.C_[i] * this->x_sol_[i];
+        if (k < K)
+            yg.noalias() += p.D_[i] * this->u_sol_[i];
     }
 }
 
 template <int N, int M>
 void RiccatiIPMSolver<N, M>::initializeIterate(bool warm) {
-    const auto& p = *this->problem_;
-    const int K = p.getNumberOfStages();
-    if (!warm) {
-        for (auto& x : this->x_sol_)
-            x.setZero();
-        for (auto& u : this->u_sol_)
-            u.setZero();
-        for (auto& pi : pi_)
-            pi.setZero();
-    }
-    this->x_sol_[0] = p.dx0_;
-    (void)K;
-    rowValues();
+    resetPrimalDual(warm);
+    for (int k = 0; k <= this->problem_->getNumberOfStages(); ++k)
+        initializeStage(k, warm);
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::resetPrimalDual(bool warm) {
+    if (warm)
+        return;
+    for (auto& x : this->x_sol_)
+        x.setZero();
+    for (auto& u : this->u_sol_)
+        u.setZero();
+    for (auto& pi : pi_)
+        pi.setZero();
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::initializeStage(int k, bool warm) {
+    if (k == 0)
+        this->x_sol_[0] = this->problem_->dx0_;
+    stageRowValues(k);
     const double v0 = settings_.initialValue, floor = settings_.warmStartFloor;
     for (int side = 0; side < 2; ++side) {
         const double sign = side == 0 ? 1.0 : -1.0;
         const Eigen::VectorXd& active = side == 0 ? hasLower_ : hasUpper_;
-        for (Eigen::Index r = 0; r < numRows_; ++r) {
+        for (Eigen::Index r = rowBegin(k); r < rowBegin(k + 1); ++r) {
             if (active(r) == 0.0) {
                 t_[side](r) = 1.0;
                 lam_[side](r) = s_[side](r) = ls_[side](r) = 0.0;
@@ -262,12 +282,17 @@ void RiccatiIPMSolver<N, M>::initializeIterate(bool warm) {
 
 template <int N, int M>
 void RiccatiIPMSolver<N, M>::condense(bool corrector, double sigmaMu) {
-    weight_.setZero();
-    coefficient_.setZero();
+    condenseRows(0, numRows_, corrector, sigmaMu);
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::condenseRows(int begin, int end, bool corrector, double sigmaMu) {
+    weight_.segment(begin, end - begin).setZero();
+    coefficient_.segment(begin, end - begin).setZero();
     for (int side = 0; side < 2; ++side) {
         const double sign = side == 0 ? 1.0 : -1.0;
         const Eigen::VectorXd& active = side == 0 ? hasLower_ : hasUpper_;
-        for (Eigen::Index r = 0; r < numRows_; ++r) {
+        for (Eigen::Index r = begin; r < end; ++r) {
             if (active(r) == 0.0)
                 continue;
             const double bound = side == 0 ? lb_(r) : -ub_(r);
@@ -304,10 +329,16 @@ void RiccatiIPMSolver<N, M>::condense(bool corrector, double sigmaMu) {
 
 template <int N, int M>
 void RiccatiIPMSolver<N, M>::assembleMatrices() {
+    for (int k = 0; k <= this->problem_->getNumberOfStages(); ++k)
+        assembleStageMatrices(k);
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::assembleStageMatrices(int k) {
     const auto& p = *this->problem_;
     auto& q = *inner_;
     const int n = p.stateDim(), m = p.controlDim(), K = p.getNumberOfStages();
-    for (int k = 0; k <= K; ++k) {
+    {
         const std::size_t i = static_cast<std::size_t>(k);
         const int r0 = rowBegin(k), ng = generalRows_[i];
         q.Q_[i] = p.Q_[i];
@@ -354,11 +385,18 @@ template <int N, int M>
 void RiccatiIPMSolver<N, M>::assembleVectors() {
     // The Newton step in deviations: gradients are the stationarity residuals (rx_, ru_) plus the
     // bounds' terms, the dynamics' offsets are minus their residuals, dx_0 is what is missing.
+    for (int k = 0; k <= this->problem_->getNumberOfStages(); ++k)
+        assembleStageVectors(k);
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::assembleStageVectors(int k) {
     const auto& p = *this->problem_;
     auto& q = *inner_;
     const int n = p.stateDim(), m = p.controlDim(), K = p.getNumberOfStages();
-    q.dx0_ = p.dx0_ - this->x_sol_[0];
-    for (int k = 0; k <= K; ++k) {
+    if (k == 0)
+        q.dx0_ = p.dx0_ - this->x_sol_[0];
+    {
         const std::size_t i = static_cast<std::size_t>(k);
         const int r0 = rowBegin(k), ng = generalRows_[i];
         q.qv_[i] = rx_[i] + coefficient_.segment(r0, n);
@@ -498,17 +536,25 @@ void RiccatiIPMSolver<N, M>::takeStep(double alpha) {
 
 template <int N, int M>
 void RiccatiIPMSolver<N, M>::computeLinearResiduals() {
+    linearStationarity_ = residuals_.equality = 0.0;
+    for (int k = 0; k <= this->problem_->getNumberOfStages(); ++k)
+        stageLinearResiduals(k);
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::stageLinearResiduals(int k) {
     const auto& p = *this->problem_;
     const auto& dyn = *inner_;  // holds A and B while solve() runs
     const int n = p.stateDim(), m = p.controlDim(), K = p.getNumberOfStages();
     const auto& x = this->x_sol_;
     const auto& u = this->u_sol_;
     // The bound multipliers enter the stationarity as -G'(lam_l - lam_u); gtmp_ holds the
-    // general rows' differences. rx_, ru_ keep the stationarity residuals of every stage.
-    double stat = 0.0, eq = (x[0] - p.dx0_).cwiseAbs().maxCoeff();
-    if (n == 0)
-        eq = 0.0;
-    for (int k = 0; k <= K; ++k) {
+    // general rows' differences. rx_, ru_ keep the stationarity residuals of every stage; the
+    // maxima accumulate into linearStationarity_ and residuals_.equality.
+    double stat = linearStationarity_, eq = residuals_.equality;
+    if (k == 0 && n > 0)
+        eq = std::max(eq, (x[0] - p.dx0_).cwiseAbs().maxCoeff());
+    {
         const std::size_t i = static_cast<std::size_t>(k);
         const int r0 = rowBegin(k), ng = generalRows_[i];
         const int rg = r0 + n + (k < K ? m : 0);
@@ -595,6 +641,11 @@ bool RiccatiIPMSolver<N, M>::solveIterations(bool warm) {
     initializeIterate(warm);
     computeLinearResiduals();
     computeRowResiduals();
+    return iterate(false);
+}
+
+template <int N, int M>
+bool RiccatiIPMSolver<N, M>::iterate(bool predictorFactorized) {
     const auto& s = settings_;
     auto converged = [&] {
         return residuals_.stationarity <= s.tolStationarity &&
@@ -620,16 +671,20 @@ bool RiccatiIPMSolver<N, M>::solveIterations(bool warm) {
             return false;
         }
         const double mu = residuals_.complementarity;
-        // Predictor (affine scaling): one Riccati factorisation, reused by the corrector.
-        condense(false, 0.0);
-        assembleMatrices();
-        assembleVectors();
-        try {
-            riccati_.solve();
-        } catch (const ct::Error& e) {
-            fail(IPMStatus::NUMERICAL_FAILURE,
-                 std::string("the Newton system failed: ") + e.what());
+        // Predictor (affine scaling): one Riccati factorisation, reused by the corrector. The
+        // stage-wise pass (beginBackwardPass ...) has done the first one already.
+        if (!predictorFactorized) {
+            condense(false, 0.0);
+            assembleMatrices();
+            assembleVectors();
+            try {
+                riccati_.solve();
+            } catch (const ct::Error& e) {
+                fail(IPMStatus::NUMERICAL_FAILURE,
+                     std::string("the Newton system failed: ") + e.what());
+            }
         }
+        predictorFactorized = false;
         riccati_.computeStatesAndControls();
         double sigma = 0.0;
         if (numPairs_ > 0) {
@@ -707,21 +762,29 @@ void RiccatiIPMSolver<N, M>::computePolicy() {
 }
 
 template <int N, int M>
-void RiccatiIPMSolver<N, M>::solve() {
+void RiccatiIPMSolver<N, M>::startSolve(const char* who, bool verify) {
     if (!this->problem_)
-        throw ct::Error("RiccatiIPMSolver::solve: no problem set (call setProblem)");
+        throw ct::Error(std::string(who) + ": no problem set (call setProblem)");
     auto& p = *this->problem_;
     if (static_cast<int>(this->x_sol_.size()) != p.getNumberOfStages() + 1 ||
         this->x_sol_[0].size() != p.stateDim())
-        throw ct::Error(
-            "RiccatiIPMSolver::solve: the problem changed size since setProblem; call setProblem "
-            "again");
+        throw ct::Error(std::string(who) +
+                        ": the problem changed size since setProblem; call setProblem again");
     if (structureChanged())
         allocateWorkspace();
-    p.verify();
+    if (verify)
+        p.verify();
     status_ = IPMStatus::NOT_SOLVED;
     iterations_ = 0;
     residuals_ = IPMResiduals();
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::solve() {
+    if (!this->problem_)
+        throw ct::Error("RiccatiIPMSolver::solve: no problem set (call setProblem)");
+    startSolve("RiccatiIPMSolver::solve", true);
+    auto& p = *this->problem_;
     loadBounds();
     const bool warm = settings_.warmStart && haveSolution_;
     {
@@ -730,6 +793,64 @@ void RiccatiIPMSolver<N, M>::solve() {
     }
     computePolicy();
     solvedDx0_ = p.dx0_;
+    haveSolution_ = true;
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::beginBackwardPass() {
+    startSolve("RiccatiIPMSolver::beginBackwardPass", false);
+    pipelineWarm_ = settings_.warmStart && haveSolution_;
+    resetPrimalDual(pipelineWarm_);
+    linearStationarity_ = residuals_.equality = 0.0;
+    prepareStageNewtonSystem(this->problem_->getNumberOfStages());
+    riccati_.beginBackwardPass();
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::backwardStage(int k) {
+    if (!this->problem_ || k < 0 || k >= this->problem_->getNumberOfStages())
+        throw ct::Error("RiccatiIPMSolver::backwardStage: stage " + std::to_string(k) +
+                        " is not a stage of the problem (call beginBackwardPass first)");
+    prepareStageNewtonSystem(k);
+    try {
+        riccati_.backwardStage(k);
+    } catch (const ct::Error& e) {
+        fail(IPMStatus::NUMERICAL_FAILURE, std::string("the Newton system failed: ") + e.what());
+    }
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::prepareStageNewtonSystem(int k) {
+    // Everything the first Newton system of stage k needs is stage k's own data (and the
+    // warm start): the stage's bounds, its start, its residuals, the predictor's weights and
+    // the condensed stage of the inner problem. A and B are copied rather than swapped in:
+    // other threads are still writing the stages below k.
+    const std::size_t i = static_cast<std::size_t>(k);
+    auto& p = *this->problem_;
+    if (k < p.getNumberOfStages()) {
+        inner_->A_[i] = p.A_[i];
+        inner_->B_[i] = p.B_[i];
+    }
+    loadStageBounds(k);
+    initializeStage(k, pipelineWarm_);
+    stageLinearResiduals(k);
+    condenseRows(rowBegin(k), rowBegin(k + 1), false, 0.0);
+    assembleStageMatrices(k);
+    assembleStageVectors(k);
+}
+
+template <int N, int M>
+void RiccatiIPMSolver<N, M>::endBackwardPass() {
+    if (!this->problem_)
+        throw ct::Error("RiccatiIPMSolver::endBackwardPass: no problem set (call setProblem)");
+    // Now that every stage is in: the checks solve() makes first, the whole iterate's
+    // residuals, and the iteration from the factorised first Newton system on.
+    this->problem_->verify();
+    countPairs();
+    computeRowResiduals();
+    iterate(true);
+    computePolicy();
+    solvedDx0_ = this->problem_->dx0_;
     haveSolution_ = true;
 }
 

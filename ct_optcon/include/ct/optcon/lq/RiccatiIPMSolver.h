@@ -54,6 +54,17 @@ public:
     void solve() override;
     //! dx_k, du_k of the solution (re-solved first if dx_0 changed since solve()).
     void computeStatesAndControls() override;
+    /**
+     * The stage-wise form of solve(), for the shooting solvers' pipeline: beginBackwardPass()
+     * once stage K's data is in, backwardStage(k) for k = K-1 down to 0 once stage k's is (each
+     * builds stage k's first Newton system and factorises it), endBackwardPass() when all are:
+     * the checks of solve(), then the rest of the iteration and the following ones. The same
+     * iterates as solve() to rounding.
+     */
+    bool supportsStagewiseBackwardPass() const override { return true; }
+    void beginBackwardPass() override;
+    void backwardStage(int k) override;
+    void endBackwardPass() override;
     void computeFeedbackMatrices() override {}  // solve() computes L_k
     void compute_lv() override {}               // solve() computes lv_k
     void setRegularization(const RiccatiRegularization& settings) override;
@@ -87,22 +98,37 @@ private:
     int rowBegin(int k) const { return rowBegin_[static_cast<std::size_t>(k)]; }
     bool structureChanged() const;
     Eigen::VectorXd boundMultipliers(int side, int k) const;
-    void loadBounds();                  // lb_, ub_, soft weights, activity from the problem; checks
+    //! Size checks, the workspace, the status reset (and the problem's verify()).
+    void startSolve(const char* who, bool verify);
+    void loadBounds();  // lb_, ub_, soft weights, activity from the problem; checks
+    void loadStageBounds(int k);
+    void countPairs();                  // numPairs_ from the loaded rows
     void initializeIterate(bool warm);  // cold or warm start
-    void rowValues();                   // y_ = G z for every row
+    void resetPrimalDual(bool warm);    // a cold start's zero x, u, pi
+    void initializeStage(int k, bool warm);
+    void stageRowValues(int k);  // y_ = G z for the rows of stage k
+    //! Stage k's first Newton system, for the stage-wise pass.
+    void prepareStageNewtonSystem(int k);
     //! Condensed weights W_eff and gradient coefficients for targets r_c (mode: predictor or
     //! corrector), into weight_ and coefficient_.
     void condense(bool corrector, double sigmaMu);
-    void assembleMatrices();            // Q + G'WG etc. into the inner problem
-    void assembleVectors();             // q + G'c etc.
+    void condenseRows(int begin, int end, bool corrector, double sigmaMu);
+    void assembleMatrices();  // Q + G'WG etc. into the inner problem
+    void assembleStageMatrices(int k);
+    void assembleVectors();  // q + G'c etc.
+    void assembleStageVectors(int k);
     void recoverSteps(bool corrector);  // dt, dlam, ds, dls from the inner solution
     double maxStep() const;
     double complementarityAfter(double alpha) const;
     void takeStep(double alpha);
-    void computeLinearResiduals();  // stationarity in x, u and the dynamics, explicitly
+    void computeLinearResiduals();     // stationarity in x, u and the dynamics, explicitly
+    void stageLinearResiduals(int k);  // stage k's, into the running maxima
     void scaleLinearResiduals(double factor);
     void computeRowResiduals();  // bounds, complementarity, soft stationarity; residuals_
     bool solveIterations(bool warm);
+    //! The iteration from an initialised iterate; predictorFactorized: the first predictor's
+    //! Newton system is assembled and factorised already (the stage-wise pass).
+    bool iterate(bool predictorFactorized);
     void computePolicy();
     [[noreturn]] void fail(IPMStatus status, const std::string& what);
 
@@ -130,6 +156,7 @@ private:
     Eigen::VectorXd gtmp_;
     StateVectorT solvedDx0_;
     bool haveSolution_ = false;
+    bool pipelineWarm_ = false;  // the stage-wise pass's start
     IPMStatus status_ = IPMStatus::NOT_SOLVED;
     IPMResiduals residuals_;
     double linearStationarity_ = 0.0;

@@ -163,6 +163,12 @@ void LQSubproblem<N, M>::preparePipelined(ParallelFor& pool, Linearize& lineariz
         failedPhase_ = Phase::LINEARIZATION;
         throw ct::Error(linearizationError);
     }
+    try {
+        solver_->endBackwardPass();
+    } catch (...) {
+        failedPhase_ = Phase::FACTORIZATION;
+        throw;
+    }
     // The phases overlap: the linearisation's time runs until its last stage is done, the LQ
     // solve's from then on (the backward pass's remainder).
     const double total = lq_subproblem_detail::seconds(t0, clock::now());
