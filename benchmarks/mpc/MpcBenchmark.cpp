@@ -140,6 +140,7 @@ namespace {
 // unconstrained NMPC on the same scenario (the baseline of the same run), constraints:1 adds a
 // 75 Nm torque limit (below the unconstrained jump's peak of about 93 Nm), 2 also the URDF's joint
 // limits, 3 also the soft friction cones. The LQ column is then the interior point's solve.
+// pipelined:0 runs the interior point after the linearisation instead of stage-wise behind it.
 void BM_HyQMpcConstrained(benchmark::State& state) {
     ct::models::HyQNmpcSettings settings;
     settings.nThreads = static_cast<int>(state.range(0));
@@ -148,6 +149,7 @@ void BM_HyQMpcConstrained(benchmark::State& state) {
     settings.torqueLimit = 75.0;
     settings.jointLimits = level >= 2;
     settings.frictionCone = level >= 3;
+    settings.pipelineBackwardPass = state.range(2) != 0;
     const ct::models::HyQNmpc nmpc(settings);
     ct::models::HyQScenario scenario;
     scenario.duration = 2.5;
@@ -169,14 +171,16 @@ void BM_HyQMpcConstrained(benchmark::State& state) {
 
 BENCHMARK(BM_HyQMpcConstrained)
     ->Name("HyQ_MPC_K100/constrained_jump")
-    ->ArgNames({"threads", "constraints"})
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Args({1, 3})
-    ->Args({2, 0})
-    ->Args({2, 1})
-    ->Args({2, 2})
-    ->Args({2, 3})
+    ->ArgNames({"threads", "constraints", "pipelined"})
+    ->Args({1, 0, 1})
+    ->Args({1, 1, 1})
+    ->Args({1, 3, 1})
+    ->Args({2, 0, 1})
+    ->Args({2, 1, 1})
+    ->Args({2, 2, 1})
+    ->Args({2, 3, 1})
+    ->Args({2, 1, 0})
+    ->Args({2, 3, 0})
     ->Iterations(1)
     ->Repetitions(3)
     ->ReportAggregatesOnly(false)
