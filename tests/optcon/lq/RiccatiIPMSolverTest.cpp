@@ -126,6 +126,25 @@ std::vector<StateVectorT<N>> boxAroundHalf(LQOCProblem<N, M>& p, double fx, doub
     }
     return feasible;
 }
+//! ngIntermediate and ngTerminal random rows C dx + D du with bounds around the feasible rollout
+//! (du = 0): 0.05 of room below, 0.03 above.
+template <int N, int M>
+void randomGeneralRows(LQOCProblem<N, M>& p, const std::vector<StateVectorT<N>>& feasible,
+                       int ngIntermediate, int ngTerminal, unsigned seed) {
+    p.enableGeneralConstraints(ngIntermediate, ngTerminal);
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    const int K = p.getNumberOfStages(), n = p.stateDim(), m = p.controlDim();
+    for (int k = 0; k <= K; ++k) {
+        const int ng = p.getNumberOfGeneralConstraints(k);
+        p.C_[k] = Eigen::MatrixXd::NullaryExpr(ng, n, [&] { return d(gen); });
+        if (k < K)
+            p.D_[k] = Eigen::MatrixXd::NullaryExpr(ng, m, [&] { return d(gen); });
+        const Eigen::VectorXd y = p.C_[k] * feasible[k];
+        p.d_lb_[k] = y.array() - 0.05;
+        p.d_ub_[k] = y.array() + 0.03;
+    }
+}
 }  // namespace
 
 TEST(RiccatiIPMSolver, UnconstrainedEqualsRiccati) {
@@ -211,18 +230,7 @@ TEST(RiccatiIPMSolver, GeneralAndTerminalConstraintsMatchDenseCertificate) {
     // Around the rollout with du = 0 (feasible by construction), narrower than the free optimum.
     const auto feasible = boxAroundHalf(*p, 1e3, 1e3);
     p->clearConstraints();
-    p->enableGeneralConstraints(2, 3);
-    std::mt19937 gen(9);
-    std::uniform_real_distribution<double> d(-1.0, 1.0);
-    for (int k = 0; k <= K; ++k) {
-        const int ng = p->getNumberOfGeneralConstraints(k);
-        p->C_[k] = Eigen::MatrixXd::NullaryExpr(ng, n, [&] { return d(gen); });
-        if (k < K)
-            p->D_[k] = Eigen::MatrixXd::NullaryExpr(ng, m, [&] { return d(gen); });
-        const Eigen::VectorXd y = p->C_[k] * feasible[k];
-        p->d_lb_[k] = y.array() - 0.05;
-        p->d_ub_[k] = y.array() + 0.03;
-    }
+    randomGeneralRows(*p, feasible, 2, 3, 9u);
     p->d_lb_[3](1) = -kInf;  // one-sided rows work
     p->d_ub_[4](0) = kInf;
     p->d_lb_[K](2) = p->d_ub_[K](2);  // an equality at the end
@@ -432,16 +440,7 @@ TEST(RiccatiIPMSolver, KernelAndEigenProductsAgreeWithGeneralRows) {
     const int n = 14, m = 5, K = 15;
     auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(K, n, m, 41u);
     const auto feasible = boxAroundHalf(*p, 0.5, 0.5);
-    p->enableGeneralConstraints(6, 0);
-    std::mt19937 gen(3);
-    std::uniform_real_distribution<double> d(-1.0, 1.0);
-    for (int k = 0; k < K; ++k) {
-        p->C_[k] = Eigen::MatrixXd::NullaryExpr(6, n, [&] { return d(gen); });
-        p->D_[k] = Eigen::MatrixXd::NullaryExpr(6, m, [&] { return d(gen); });
-        const Eigen::VectorXd y = p->C_[k] * feasible[k];
-        p->d_lb_[k] = y.array() - 0.05;
-        p->d_ub_[k] = y.array() + 0.03;
-    }
+    randomGeneralRows(*p, feasible, 6, 0, 3u);
     RiccatiIPMSolver<Eigen::Dynamic, Eigen::Dynamic> eigen(tightSettings()), fast(tightSettings());
     eigen.setMatrixProducts(RiccatiProducts::Eigen);
     eigen.setProblem(p);
@@ -463,18 +462,7 @@ TEST(RiccatiIPMSolver, StagewisePassEqualsSolve) {
     const int n = 5, m = 2, K = 12;
     auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(K, n, m, 52u);
     const auto feasible = boxAroundHalf(*p, 0.5, 0.5);
-    p->enableGeneralConstraints(2, 1);
-    std::mt19937 gen(8);
-    std::uniform_real_distribution<double> d(-1.0, 1.0);
-    for (int k = 0; k <= K; ++k) {
-        const int ng = p->getNumberOfGeneralConstraints(k);
-        p->C_[k] = Eigen::MatrixXd::NullaryExpr(ng, n, [&] { return d(gen); });
-        if (k < K)
-            p->D_[k] = Eigen::MatrixXd::NullaryExpr(ng, m, [&] { return d(gen); });
-        const Eigen::VectorXd y = p->C_[k] * feasible[k];
-        p->d_lb_[k] = y.array() - 0.05;
-        p->d_ub_[k] = y.array() + 0.03;
-    }
+    randomGeneralRows(*p, feasible, 2, 1, 8u);
     p->setSoftGeneralConstraints(Eigen::VectorXd::Constant(2, 3.0), Eigen::VectorXd::Zero(2),
                                  Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
     RiccatiIPMSettings s = tightSettings();
