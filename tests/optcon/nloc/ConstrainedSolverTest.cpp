@@ -208,6 +208,33 @@ TEST(ConstrainedSolver, UnmeetableBoundIsReported) {
     EXPECT_NE(solver.getLastError().find("RiccatiIPMSolver"), std::string::npos);
 }
 
+TEST(ConstrainedSolver, InfeasibleFirstSubproblemIsReported) {
+    // From the gapped guess (angles interpolated to pi, no velocity) the dynamics linearised
+    // near upright are unstable, and |u| <= 3 cannot keep |theta' + 0.3 u| <= 20 in the first
+    // QP: the slacks take up the bounds and the dynamics stay unmet while the multipliers
+    // diverge, which is infeasibility, not a numerical failure.
+    Problem problem = ct_test::pendulumProblem(kK * kDt);
+    problem.setInputBoxConstraints(torqueLimit(3.0));
+    Eigen::MatrixXd C(1, 2), D(1, 1);
+    C << 0.0, 1.0;
+    D << 0.3;
+    auto general = std::make_shared<Container>();
+    general->addIntermediateConstraint(
+        std::make_shared<LinearConstraint<2, 1>>(C, D, Eigen::Matrix<double, 1, 1>(-20.0),
+                                                 Eigen::Matrix<double, 1, 1>(20.0)),
+        false);
+    problem.setGeneralConstraints(general);
+    NLOptConSolver<2, 1> solver(problem, ct_test::tightSettings(NLOptConSettings::GNMS, 1, kDt));
+    solver.setInitialGuess(ct_test::pendulumGuess(kK, kDt, true));
+    EXPECT_FALSE(solver.solve());
+    EXPECT_EQ(solver.getStatus(), SolverStatus::INFEASIBLE) << solver.getLastError();
+    // From the rollout of zero torque (no gaps) the same bounds are met.
+    NLOptConSolver<2, 1> fromRest(problem, settingsFor(NLOptConSettings::GNMS, 1));
+    fromRest.setInitialGuess(ct_test::pendulumGuess(kK, kDt, false));
+    EXPECT_TRUE(fromRest.solve()) << fromRest.summary();
+    EXPECT_LE(maxAbsControl(fromRest), 3.0 + 1e-6);
+}
+
 namespace {
 //! The pendulum of TestProblems.h in FullSpaceNewton's form, z = [x; u].
 struct PendulumZ {

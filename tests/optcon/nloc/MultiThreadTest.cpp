@@ -1,7 +1,7 @@
 // Solver iterations on two or three threads, with the backward pass pipelined behind the
 // linearisation or after it, give exactly the single-thread numbers (the per-stage work is
-// independent); failures are reported alike. Also run under ThreadSanitizer. ParallelFor
-// rethrows a task's exception.
+// independent), constrained or not; failures are reported alike. Also run under ThreadSanitizer.
+// ParallelFor rethrows a task's exception.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -18,11 +18,34 @@ struct Result {
     ct::core::ControlVectorArray<1> u;
 };
 
+//! |u| <= 3 (box) and |theta' + 0.3 u| <= 1000 (a general row that never binds; tighter ones
+//! make the first QP from the gapped guess infeasible, ConstrainedSolverTest): the interior
+//! point's path.
+void constrain(ContinuousOptConProblem<2, 1>& problem) {
+    auto box = std::make_shared<ConstraintContainerAnalytical<2, 1>>();
+    box->addIntermediateConstraint(
+        std::make_shared<ControlInputConstraint<2, 1>>(Eigen::Matrix<double, 1, 1>(-3.0),
+                                                       Eigen::Matrix<double, 1, 1>(3.0)),
+        false);
+    Eigen::MatrixXd C(1, 2), D(1, 1);
+    C << 0.0, 1.0;
+    D << 0.3;
+    auto general = std::make_shared<ConstraintContainerAnalytical<2, 1>>();
+    general->addIntermediateConstraint(
+        std::make_shared<LinearConstraint<2, 1>>(C, D, Eigen::Matrix<double, 1, 1>(-1000.0),
+                                                 Eigen::Matrix<double, 1, 1>(1000.0)),
+        false);
+    problem.setInputBoxConstraints(box);
+    problem.setGeneralConstraints(general);
+}
+
 Result solveWithThreads(int threads, NLOptConSettings::NLOCP_ALGORITHM algorithm,
-                        bool pipelined = true) {
+                        bool pipelined = true, bool constrained = false) {
     constexpr double dt = 0.05;
     constexpr int K = 40;
-    const auto problem = ct_test::pendulumProblem(K * dt);
+    auto problem = ct_test::pendulumProblem(K * dt);
+    if (constrained)
+        constrain(problem);
     auto settings = ct_test::tightSettings(algorithm, 4, dt);
     settings.nThreads = threads;
     settings.pipelineBackwardPass = pipelined;
@@ -36,18 +59,21 @@ Result solveWithThreads(int threads, NLOptConSettings::NLOCP_ALGORITHM algorithm
 }  // namespace
 
 TEST(MultiThread, TwoThreadsGiveTheSingleThreadNumbers) {
-    for (auto algorithm : {NLOptConSettings::GNMS, NLOptConSettings::ILQR}) {
-        const auto one = solveWithThreads(1, algorithm);
-        EXPECT_EQ(one.status, SolverStatus::CONVERGED);
-        for (const auto& [threads, pipelined] :
-             {std::pair<int, bool>{2, true}, {2, false}, {3, true}}) {
-            const auto many = solveWithThreads(threads, algorithm, pipelined);
-            ASSERT_EQ(one.iterations, many.iterations) << threads << pipelined;
-            EXPECT_EQ(one.cost, many.cost);
-            for (std::size_t k = 0; k < one.u.size(); ++k)
-                EXPECT_EQ(one.u[k](0), many.u[k](0));
+    // Unconstrained (the Riccati pass) and constrained (the interior point, stage-wise behind
+    // the linearisation when pipelined).
+    for (bool constrained : {false, true})
+        for (auto algorithm : {NLOptConSettings::GNMS, NLOptConSettings::ILQR}) {
+            const auto one = solveWithThreads(1, algorithm, true, constrained);
+            EXPECT_EQ(one.status, SolverStatus::CONVERGED);
+            for (const auto& [threads, pipelined] :
+                 {std::pair<int, bool>{2, true}, {2, false}, {3, true}}) {
+                const auto many = solveWithThreads(threads, algorithm, pipelined, constrained);
+                ASSERT_EQ(one.iterations, many.iterations) << threads << pipelined;
+                EXPECT_EQ(one.cost, many.cost);
+                for (std::size_t k = 0; k < one.u.size(); ++k)
+                    EXPECT_EQ(one.u[k](0), many.u[k](0));
+            }
         }
-    }
 }
 
 namespace {

@@ -732,17 +732,19 @@ bool RiccatiIPMSolver<N, M>::iterate(bool predictorFactorized) {
         if (!std::isfinite(residuals_.stationarity) || !std::isfinite(residuals_.equality) ||
             !std::isfinite(residuals_.inequality) || !std::isfinite(residuals_.complementarity))
             fail(IPMStatus::NUMERICAL_FAILURE, "the iterate is not finite");
-        const double inequalityTol = std::max(s.tolInequality, 1e-6);
+        // Bounds that cannot be met with the dynamics show as a primal residual that stays: in
+        // the bounds, or (the slacks absorbing them) in the dynamics.
+        const bool primalResidual = residuals_.inequality > std::max(s.tolInequality, 1e-6) ||
+                                    residuals_.equality > std::max(s.tolEquality, 1e-6);
         double maxLam = 0.0;
         for (int side = 0; side < 2; ++side)
             maxLam = std::max(maxLam, lam_[side].size() ? lam_[side].maxCoeff() : 0.0);
-        if (maxLam > s.infeasibilityMultiplier && residuals_.inequality > inequalityTol)
+        if (maxLam > s.infeasibilityMultiplier && primalResidual)
             fail(IPMStatus::INFEASIBLE,
                  "the bounds cannot be met together with the dynamics (multipliers diverge)");
         stalled = alpha < 1e-10 ? stalled + 1 : 0;
         if (stalled >= 5)
-            fail(residuals_.inequality > inequalityTol ? IPMStatus::INFEASIBLE
-                                                       : IPMStatus::NUMERICAL_FAILURE,
+            fail(primalResidual ? IPMStatus::INFEASIBLE : IPMStatus::NUMERICAL_FAILURE,
                  "the step length fell below 1e-10 five times in a row");
     }
     status_ = IPMStatus::CONVERGED;
