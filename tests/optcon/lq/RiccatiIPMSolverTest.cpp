@@ -490,6 +490,38 @@ TEST(RiccatiIPMSolver, StagewisePassEqualsSolve) {
     }
 }
 
+TEST(RiccatiIPMSolver, StagewisePassChecksOrderAndData) {
+    const int K = 6;
+    auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(K, 3, 2, 61u);
+    boxAroundHalf(*p, 0.5, 0.5);
+    RiccatiIPMSolver<Eigen::Dynamic, Eigen::Dynamic> ipm(tightSettings());
+    ipm.setProblem(p);
+    EXPECT_THROW(ipm.backwardStage(K - 1), ct::Error);  // not begun
+    ipm.beginBackwardPass();
+    EXPECT_THROW(ipm.backwardStage(K - 2), ct::Error);  // a stage skipped
+    ipm.backwardStage(K - 1);
+    EXPECT_THROW(ipm.endBackwardPass(), ct::Error);  // stages left
+    // A stage with a wrong shape or a NaN is named when it comes, before it is used.
+    p->R_[2].resize(3, 3);
+    ipm.beginBackwardPass();
+    for (int k = K - 1; k > 2; --k)
+        ipm.backwardStage(k);
+    try {
+        ipm.backwardStage(2);
+        ADD_FAILURE() << "a 3 x 3 R was taken";
+    } catch (const ct::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("stage 2"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("R"), std::string::npos) << e.what();
+    }
+    p->R_[2] = Eigen::MatrixXd::Identity(2, 2);
+    p->dx0_(1) = std::numeric_limits<double>::quiet_NaN();
+    ipm.beginBackwardPass();
+    for (int k = K - 1; k > 0; --k)
+        ipm.backwardStage(k);
+    EXPECT_THROW(ipm.backwardStage(0), ct::Error);
+    EXPECT_THROW(ipm.computeStatesAndControls(), ct::Error);  // no solution after a failed pass
+}
+
 TEST(RiccatiIPMSolver, PolicyReproducesTheSolution) {
     auto p = randomProblem<4, 2>(10, 4, 2, 31u);
     boxAroundHalf(*p, 0.5, 0.5);

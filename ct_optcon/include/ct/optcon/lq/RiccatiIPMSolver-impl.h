@@ -743,9 +743,15 @@ bool RiccatiIPMSolver<N, M>::iterate(bool predictorFactorized) {
             fail(IPMStatus::INFEASIBLE,
                  "the bounds cannot be met together with the dynamics (multipliers diverge)");
         stalled = alpha < 1e-10 ? stalled + 1 : 0;
-        if (stalled >= 5)
-            fail(primalResidual ? IPMStatus::INFEASIBLE : IPMStatus::NUMERICAL_FAILURE,
+        if (stalled >= 5) {
+            // The verdict from the explicit residuals, not the tracked (1 - alpha) ones.
+            computeLinearResiduals();
+            computeRowResiduals();
+            const bool unmet = residuals_.inequality > std::max(s.tolInequality, 1e-6) ||
+                               residuals_.equality > std::max(s.tolEquality, 1e-6);
+            fail(unmet ? IPMStatus::INFEASIBLE : IPMStatus::NUMERICAL_FAILURE,
                  "the step length fell below 1e-10 five times in a row");
+        }
     }
     status_ = IPMStatus::CONVERGED;
     return true;
@@ -802,6 +808,9 @@ template <int N, int M>
 void RiccatiIPMSolver<N, M>::beginBackwardPass() {
     startSolve("RiccatiIPMSolver::beginBackwardPass", false);
     pipelineWarm_ = settings_.warmStart && haveSolution_;
+    // Nothing of the last solution is kept once the pass has started (a failed pass leaves none).
+    haveSolution_ = false;
+    nextStage_ = this->problem_->getNumberOfStages();
     resetPrimalDual(pipelineWarm_);
     linearStationarity_ = residuals_.equality = 0.0;
     prepareStageNewtonSystem(this->problem_->getNumberOfStages());
@@ -810,9 +819,10 @@ void RiccatiIPMSolver<N, M>::beginBackwardPass() {
 
 template <int N, int M>
 void RiccatiIPMSolver<N, M>::backwardStage(int k) {
-    if (!this->problem_ || k < 0 || k >= this->problem_->getNumberOfStages())
+    if (!this->problem_ || k != nextStage_)
         throw ct::Error("RiccatiIPMSolver::backwardStage: stage " + std::to_string(k) +
-                        " is not a stage of the problem (call beginBackwardPass first)");
+                        " out of turn (expected " + std::to_string(nextStage_) +
+                        "; call beginBackwardPass first, then the stages from K-1 down to 0)");
     prepareStageNewtonSystem(k);
     try {
         riccati_.backwardStage(k);
@@ -829,6 +839,11 @@ void RiccatiIPMSolver<N, M>::prepareStageNewtonSystem(int k) {
     // other threads are still writing the stages below k.
     const std::size_t i = static_cast<std::size_t>(k);
     auto& p = *this->problem_;
+    // Stage k's sizes and finiteness before anything reads them (verify(), stage by stage).
+    p.verifyStage(k);
+    if (k == 0)
+        p.verifyInitialState();
+    nextStage_ = k - 1;
     if (k < p.getNumberOfStages()) {
         inner_->A_[i] = p.A_[i];
         inner_->B_[i] = p.B_[i];
@@ -843,11 +858,13 @@ void RiccatiIPMSolver<N, M>::prepareStageNewtonSystem(int k) {
 
 template <int N, int M>
 void RiccatiIPMSolver<N, M>::endBackwardPass() {
-    if (!this->problem_)
-        throw ct::Error("RiccatiIPMSolver::endBackwardPass: no problem set (call setProblem)");
-    // Now that every stage is in: the checks solve() makes first, the whole iterate's
-    // residuals, and the iteration from the factorised first Newton system on.
-    this->problem_->verify();
+    if (!this->problem_ || nextStage_ != -1)
+        throw ct::Error(
+            "RiccatiIPMSolver::endBackwardPass: the stage-wise pass is not complete (call "
+            "beginBackwardPass and backwardStage for every stage first)");
+    nextStage_ = -2;
+    // Now that every stage is in (each checked as it came): the whole iterate's residuals, and
+    // the iteration from the factorised first Newton system on.
     countPairs();
     computeRowResiduals();
     iterate(true);

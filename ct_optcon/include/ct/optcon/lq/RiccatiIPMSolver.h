@@ -157,6 +157,7 @@ private:
     StateVectorT solvedDx0_;
     bool haveSolution_ = false;
     bool pipelineWarm_ = false;  // the stage-wise pass's start
+    int nextStage_ = -2;         // the stage backwardStage expects (-1: all done, -2: none begun)
     IPMStatus status_ = IPMStatus::NOT_SOLVED;
     IPMResiduals residuals_;
     double linearStationarity_ = 0.0;

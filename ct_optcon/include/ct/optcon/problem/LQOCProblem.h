@@ -269,8 +269,14 @@ public:
 
     //! Checks sizes and finiteness of every stage; throws naming the stage and the member.
     void verify() const {
+        for (int k = 0; k <= K_; ++k)
+            verifyStage(k);
+        verifyInitialState();
+    }
+    //! verify() for stage k alone (a stage-wise solver checks each stage as it comes).
+    void verifyStage(int k) const {
         const int n = stateDim_, m = controlDim_;
-        for (int k = 0; k <= K_; ++k) {
+        {
             const std::size_t i = static_cast<std::size_t>(k);
             // A stack buffer: verify() runs in every solve, which must not allocate.
             char where[48];
@@ -280,7 +286,7 @@ public:
             core::checkSize(qv_[i], n, where, "q");
             core::checkFinite(qv_[i], where, "q");
             if (k == K_)
-                break;
+                return;
             core::checkShape(A_[i], n, n, where, "A");
             core::checkFinite(A_[i], where, "A");
             core::checkShape(B_[i], n, m, where, "B");
@@ -294,7 +300,9 @@ public:
             core::checkSize(rv_[i], m, where, "r");
             core::checkFinite(rv_[i], where, "r");
         }
-        core::checkSize(dx0_, n, "LQOCProblem", "dx0");
+    }
+    void verifyInitialState() const {
+        core::checkSize(dx0_, stateDim_, "LQOCProblem", "dx0");
         core::checkFinite(dx0_, "LQOCProblem", "dx0");
     }
 

@@ -59,7 +59,7 @@ public:
      * costs z_i v + Z_i v^2 / 2 there (added to the stage's cost, not scaled by dt) instead of
      * being forbidden; rows with Z_i = z_i = 0 stay hard. Z, z have one entry per intermediate
      * row, Z_f, z_f one per terminal row. Requires the general constraints; the weights must be
-     * finite and >= 0 (a ct::Error names the first bad one; nothing changes then).
+     * finite and >= 0 (a ct::Error names the first bad one; the weights do not change then).
      */
     void setSoftGeneralConstraints(const Eigen::VectorXd& Z, const Eigen::VectorXd& z,
                                    const Eigen::VectorXd& Z_f, const Eigen::VectorXd& z_f) {
