@@ -8,6 +8,8 @@
 // below the optimum 34.64: an infeasible trajectory is cheaper.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 
 #include <ct/optcon/nloc/LQStepModel.h>
@@ -265,6 +267,33 @@ TEST(MeritWeight, TheLQStepModelIsTheQuadraticFormOfTheLQProblem) {
     EXPECT_NEAR(fixed.slope, g.dot(p0), 1e-12);
     EXPECT_NEAR(fixed.curvature, p0.dot(H * p0), 1e-12);
     EXPECT_EQ(lqStepModel(lq, dx, du, false, false).curvature, 0.0);  // not asked for
+    // Soft general rows: the penalty z v + Z v^2 / 2 of the violated ones along the step, against
+    // its exact values at +-h (row 0 above its bound, row 1 below, row 2 inside).
+    lq.enableGeneralConstraints(3, 0);
+    Eigen::Vector3d Z(2.0, 0.5, 4.0), z(0.3, 0.1, 1.0);
+    lq.setSoftGeneralConstraints(Z, z, Eigen::VectorXd(0), Eigen::VectorXd(0));
+    for (int k = 0; k < K; ++k) {
+        lq.C_[k].setRandom();
+        lq.D_[k].setRandom();
+        lq.d_lb_[k] << -2.0, 0.4, -1.0;  // lb - g
+        lq.d_ub_[k] << -0.7, 3.0, 1.0;   // ub - g
+    }
+    auto penalty = [&](double a) {
+        double sum = 0.0;
+        for (int k = 0; k < K; ++k)
+            for (int r = 0; r < 3; ++r) {
+                const double y = a * (lq.C_[k].row(r).dot(dx[k]) + lq.D_[k].row(r).dot(du[k]));
+                const double v = std::max({0.0, y - lq.d_ub_[k](r), lq.d_lb_[k](r) - y});
+                sum += z(r) * v + 0.5 * Z(r) * v * v;
+            }
+        return sum;
+    };
+    const double h = 1e-4;
+    const LQStepModel soft = lqStepModel(lq, dx, du, false);
+    EXPECT_NEAR(soft.slope - full.slope, (penalty(h) - penalty(-h)) / (2 * h), 1e-6);
+    EXPECT_NEAR(soft.curvature - full.curvature,
+                (penalty(h) - 2 * penalty(0.0) + penalty(-h)) / (h * h), 1e-3);
+    EXPECT_GT(std::abs(soft.slope - full.slope), 1e-3);  // the penalty counts
     dx[2](1) = std::nan("");
     EXPECT_FALSE(lqStepModel(lq, dx, du, false).finite);
 }

@@ -15,6 +15,31 @@ double bilinear(const VecX& x, const MatA& A, const VecY& y) {
 }  // namespace lq_step_detail
 
 template <int N, int M>
+void addSoftPenalty(const LQOCProblem<N, M>& lq, int k, const Eigen::Matrix<double, N, 1>* dx,
+                    const Eigen::Matrix<double, M, 1>* du, bool withCurvature, LQStepModel& model) {
+    // A violated soft row (g - ub = -d_ub > 0, or lb - g = d_lb > 0) costs z v + Z v^2 / 2: along
+    // y = C dx + D du its slope is +-(z + Z v) y and its curvature Z y^2. Rows at or inside
+    // their bounds start with slope 0 (the one-sided derivative of a penalty that is not yet
+    // paid).
+    const std::size_t i = static_cast<std::size_t>(k);
+    const Eigen::VectorXd &Z = lq.d_soft_Z_[i], &z = lq.d_soft_z_[i];
+    for (Eigen::Index r = 0; r < lq.d_lb_[i].size(); ++r) {
+        const double above = -lq.d_ub_[i](r), below = lq.d_lb_[i](r);
+        if (!(above > 0.0 || below > 0.0) || (Z(r) == 0.0 && z(r) == 0.0))
+            continue;
+        double y = 0.0;
+        if (dx)
+            y += lq.C_[i].row(r).dot(*dx);
+        if (du)
+            y += lq.D_[i].row(r).dot(*du);
+        const double v = above > 0.0 ? above : below, sign = above > 0.0 ? 1.0 : -1.0;
+        model.slope += sign * (z(r) + Z(r) * v) * y;
+        if (withCurvature)
+            model.curvature += Z(r) * y * y;
+    }
+}
+
+template <int N, int M>
 LQStepModel lqStepModel(const LQOCProblem<N, M>& lq,
                         const std::vector<Eigen::Matrix<double, N, 1>>& dx,
                         const std::vector<Eigen::Matrix<double, M, 1>>& du, bool fixedInitialState,
@@ -40,6 +65,9 @@ LQStepModel lqStepModel(const LQOCProblem<N, M>& lq,
                 model.curvature += bilinear(du[i], lq.R_[i], du[i]);
             }
         }
+        if (lq.hasSoftGeneralConstraints())
+            addSoftPenalty(lq, k, withState ? &dx[i] : nullptr, k < K ? &du[i] : nullptr,
+                           withCurvature, model);
     }
     return model;
 }

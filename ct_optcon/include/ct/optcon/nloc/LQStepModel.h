@@ -18,7 +18,9 @@ struct LQStepModel {
  * @brief The slope and curvature of the cost of an LQOCProblem along its step p = (dx, du):
  * grad J'p = sum_k q_k'dx_k + r_k'du_k and p'Hp = sum_k dx_k'Q_k dx_k + 2 du_k'P_k dx_k +
  * du_k'R_k du_k (k = K: dx_K'Q_K dx_K only), the terms of the merit function's directional
- * derivative and penalty rule (MeritFunction).
+ * derivative and penalty rule (MeritFunction). Soft general rows that the linearisation point
+ * violates add their penalty's slope +-(z + Z v)(C dx + D du) and curvature Z (C dx + D du)^2
+ * (the merit function contains the penalty too).
  *
  * With fixedInitialState the step's dx_0 is left out (treated as 0): a new initial state is taken
  * in full at every step size, so it is not part of the derivative along the step. Without
