@@ -9,6 +9,8 @@
 
 #include <random>
 
+#include "TimeInvariantLQ.h"
+
 using namespace ct::optcon;
 
 namespace {
@@ -22,17 +24,7 @@ std::shared_ptr<LQOCProblem<N, M>> makeProblem(int K, int n, int m) {
     auto p = std::make_shared<LQOCProblem<N, M>>(K, n, m);
     const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) + 0.05 * rnd(n, n);
     const Eigen::MatrixXd B = 0.1 * rnd(n, m);
-    for (int k = 0; k <= K; ++k) {
-        p->Q_[k] = Eigen::MatrixXd::Identity(n, n);
-        p->qv_[k] = rnd(n, 1);
-        if (k == K)
-            break;
-        p->A_[k] = A;
-        p->B_[k] = B;
-        p->b_[k] = 0.01 * rnd(n, 1);
-        p->R_[k] = Eigen::MatrixXd::Identity(m, m);
-        p->rv_[k] = rnd(m, 1);
-    }
+    ct_bench::fillTimeInvariant(*p, A, B, rnd);
     return p;
 }
 

@@ -37,6 +37,8 @@
 #include <utility>
 #include <vector>
 
+#include "TimeInvariantLQ.h"
+
 using namespace ct::optcon;
 
 namespace {
@@ -61,17 +63,7 @@ Case makeCase(int n, int m, int K) {
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
     const Eigen::MatrixXd A = 0.99 * (I - W).inverse() * (I + W);
     const Eigen::MatrixXd B = 0.1 * rnd(n, m);
-    for (int k = 0; k <= K; ++k) {
-        p->Q_[k] = Eigen::MatrixXd::Identity(n, n);
-        p->qv_[k] = rnd(n, 1);
-        if (k == K)
-            break;
-        p->A_[k] = A;
-        p->B_[k] = B;
-        p->b_[k] = 0.01 * rnd(n, 1);
-        p->R_[k] = Eigen::MatrixXd::Identity(m, m);
-        p->rv_[k] = rnd(m, 1);
-    }
+    ct_bench::fillTimeInvariant(*p, A, B, rnd);
     p->dx0_ = rnd(n, 1);
 
     Riccati unconstrained;
