@@ -16,6 +16,8 @@ option(CT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CT_BUILD_EXAMPLES "Build the examples" ON)
 option(CT_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(CT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(CT_WITH_IPOPT "Build the Ipopt NLP solver (coinor-libipopt-dev)" ON)
+option(CT_WITH_NLOPT "Build the NLopt NLP solver (libnlopt-cxx-dev)" ON)
 option(CT_NATIVE_ARCH "Compile ct and its users for this machine's CPU (-march=native)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

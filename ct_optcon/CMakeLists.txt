@@ -11,5 +11,20 @@ ct_add_module(optcon
   src/mpc/MpcTimings.cpp
   src/nloc/IterationLog.cpp
   src/nloc/NLOptConSettings.cpp
-  src/nloc/SolverStatus.cpp)
+  src/nloc/SolverStatus.cpp
+  src/nlp/Nlp.cpp
+  src/nlp/NlpSolver.cpp
+  src/nlp/NlpSolverSettings.cpp
+  src/nlp/IpoptSolver.cpp
+  src/nlp/NloptSolver.cpp)
 target_link_libraries(ct_optcon PUBLIC ct_core PRIVATE ${LAPACK_LIBRARIES})
+
+# The NLP solvers are linked privately: their headers stay inside libct_optcon.
+if(CT_WITH_IPOPT)
+  target_compile_definitions(ct_optcon PRIVATE CT_WITH_IPOPT)
+  target_link_libraries(ct_optcon PRIVATE PkgConfig::IPOPT)
+endif()
+if(CT_WITH_NLOPT)
+  target_compile_definitions(ct_optcon PRIVATE CT_WITH_NLOPT)
+  target_link_libraries(ct_optcon PRIVATE NLopt::nlopt_cxx)
+endif()

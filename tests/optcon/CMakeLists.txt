@@ -23,7 +23,8 @@ set(OPTCON_TESTS
   nloc/ConstrainedSolverTest
   nloc/SoftConstraintTest
   mpc/MpcTest
-  mpc/MpcQuadrotorTest)
+  mpc/MpcQuadrotorTest
+  nlp/NlpSolverTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.
 add_library(ct_optcon_test_pendulum STATIC nloc/SolverInstantiations.cpp)
 target_link_libraries(ct_optcon_test_pendulum PUBLIC ct::optcon)
