@@ -261,12 +261,7 @@ void NLOptConSettings::load(const std::string& filename, bool verbose, const std
         apply(sub, lh, lr);
     };
     apply(*block, handlers, r, {{"line_search", lineSearch}, {"lqoc_solver_settings", lqocSolver}});
-    try {
-        s.validate();
-    } catch (const ct::Error& e) {
-        throw ct::Error("settings file '" + filename + "', block '" + ns + "': " + e.what());
-    }
-    *this = s;
+    detail::acceptLoaded(*this, s, filename, ns);
     if (verbose)
         std::cout << "NLOptConSettings loaded from '" << filename << "':\n" << toString();
 }

@@ -99,6 +99,19 @@ inline void apply(
     }
 }
 
+//! Validates settings read from a file (an error names the file and the block), then stores them:
+//! a failed load leaves the target as it was.
+template <typename Settings>
+void acceptLoaded(Settings& target, const Settings& loaded, const std::string& file,
+                  const std::string& block) {
+    try {
+        loaded.validate();
+    } catch (const ct::Error& e) {
+        throw ct::Error("settings file '" + file + "', block '" + block + "': " + e.what());
+    }
+    target = loaded;
+}
+
 }  // namespace detail
 }  // namespace optcon
 }  // namespace ct

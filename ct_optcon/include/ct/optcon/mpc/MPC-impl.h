@@ -31,7 +31,7 @@ inline double secondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace detail
 
 template <typename SOLVER>
-MPC<SOLVER>::MPC(const ProblemT& problem, const NLOptConSettings& solverSettings,
+MPC<SOLVER>::MPC(const ProblemT& problem, const SettingsT& solverSettings,
                  const mpc_settings& mpcSettings, std::shared_ptr<PolicyHandlerT> policyHandler)
     : problem_(problem),
       solverSettings_(solverSettings),
@@ -104,21 +104,22 @@ void MPC<SOLVER>::prepareIteration(double t) {
         t0_ = t;
         started_ = true;
     }
-    const double dt = solverSettings_.dt;
     // The solve will start where the state is predicted: t plus the expected delay.
     const double tStart = t + (mpcSettings_.stateForwardIntegration_ ? delaySeconds() : 0.0);
     currentHorizon_ = mpcTimeHorizon(mpcSettings_, T0_, t0_, tStart);
-    const int K = int(std::lround(currentHorizon_ / dt));
-    if (K < 1) {
+    // The solver's nearest horizon: whole stages of dt (shooting), or N shots of any length (DMS).
+    const double horizon = solver_->roundTimeHorizon(currentHorizon_);
+    if (!(horizon > 0.0)) {
         horizonReached_ = true;
         prepared_ = false;
         return;
     }
-    const bool sameStages = (K == K_);
-    if (!sameStages) {
-        solver_->changeTimeHorizon(K * dt);
-        K_ = K;
-    }
+    const bool sameStages =
+        std::abs(horizon - solver_->getTimeHorizon()) <= 1e-9 * std::max(1.0, horizon);
+    if (!sameStages)
+        solver_->changeTimeHorizon(horizon);
+    K_ = solver_->getNumStages();
+    const double dt = solver_->getStageDt();
     const bool warm = haveSolution_ && !mpcSettings_.coldStart_;
     try {
         solver_->setCostTimeOffset(tStart - t0_);
@@ -138,8 +139,8 @@ void MPC<SOLVER>::prepareIteration(double t) {
             ++shiftedWarmStarts_;
         else
             solver_->setInitialGuess(
-                warm ? handler_->designWarmStartingPolicy(tStart - tPolicy_, K, dt, lastPolicy_)
-                     : handler_->designWarmStartingPolicy(0.0, K, dt, initialGuess_));
+                warm ? handler_->designWarmStartingPolicy(tStart - tPolicy_, K_, dt, lastPolicy_)
+                     : handler_->designWarmStartingPolicy(0.0, K_, dt, initialGuess_));
         solver_->prepareIteration();
     } catch (const ct::Error& e) {
         // finishIteration reports it; the solver is rebuilt from a guess next cycle.
@@ -209,7 +210,7 @@ bool MPC<SOLVER>::finishIteration(const StateVectorT& x, double t, PolicyT& newP
                     ? 1e-6 * double(mpcSettings_.fixedDelayUs_ + mpcSettings_.additionalDelayUs_)
                     : detail::secondsSince(start) + prepareSeconds_;
             lastPolicy_ =
-                handler_->designWarmStartingPolicy(solveTime, K_, solverSettings_.dt, solution);
+                handler_->designWarmStartingPolicy(solveTime, K_, solver_->getStageDt(), solution);
             tPolicy_ = t + solveTime;
             haveSolution_ = true;
         } else {
@@ -229,7 +230,7 @@ bool MPC<SOLVER>::finishIteration(const StateVectorT& x, double t, PolicyT& newP
     if (!haveSolution_) {
         // Nothing good yet: hand back the initial guess from now on.
         lastPolicy_ =
-            handler_->designWarmStartingPolicy(0.0, K_, solverSettings_.dt, initialGuess_);
+            handler_->designWarmStartingPolicy(0.0, K_, solver_->getStageDt(), initialGuess_);
         tPolicy_ = t;
     }
     newPolicy = lastPolicy_;

@@ -37,6 +37,7 @@ template <typename SOLVER>
 class MPC {
 public:
     using ProblemT = typename SOLVER::ProblemT;
+    using SettingsT = typename SOLVER::SettingsT;
     using PolicyT = typename SOLVER::PolicyT;
     using StateVectorT = typename SOLVER::StateVectorT;
     using ControlVectorT = typename SOLVER::ControlVectorT;
@@ -44,7 +45,7 @@ public:
     static constexpr int CONTROL_DIM = ControlVectorT::RowsAtCompileTime;
     using PolicyHandlerT = MpcPolicyHandler<STATE_DIM, CONTROL_DIM>;
 
-    MPC(const ProblemT& problem, const NLOptConSettings& solverSettings,
+    MPC(const ProblemT& problem, const SettingsT& solverSettings,
         const mpc_settings& mpcSettings = mpc_settings(),
         std::shared_ptr<PolicyHandlerT> policyHandler = std::make_shared<PolicyHandlerT>());
 
@@ -95,7 +96,7 @@ private:
     bool policyIsFinite(const PolicyT& policy) const;
 
     ProblemT problem_;
-    NLOptConSettings solverSettings_;
+    SettingsT solverSettings_;
     mpc_settings mpcSettings_;
     std::shared_ptr<PolicyHandlerT> handler_;
     std::unique_ptr<SOLVER> solver_;

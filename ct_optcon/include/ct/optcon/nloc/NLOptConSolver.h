@@ -51,6 +51,7 @@ template <int STATE_DIM, int CONTROL_DIM>
 class NLOptConSolver {
 public:
     using ProblemT = ContinuousOptConProblem<STATE_DIM, CONTROL_DIM>;
+    using SettingsT = NLOptConSettings;
     using PolicyT = core::StateFeedbackController<STATE_DIM, CONTROL_DIM>;
     using StateVectorT = Eigen::Matrix<double, STATE_DIM, 1>;
     using ControlVectorT = Eigen::Matrix<double, CONTROL_DIM, 1>;
@@ -119,6 +120,14 @@ public:
     std::string summary() const;
 
     void changeTimeHorizon(double tf);
+    double getTimeHorizon() const { return K_ * settings_.dt; }
+    //! The stage length dt (what MPC steps its warm start by).
+    double getStageDt() const { return settings_.dt; }
+    //! The horizon of whole stages nearest to tf (0 when that is less than one stage).
+    double roundTimeHorizon(double tf) const {
+        const long K = std::lround(tf / settings_.dt);
+        return K >= 1 ? double(K) * settings_.dt : 0.0;
+    }
     /**
      * The cost is evaluated at t0 + k dt from now on (the dynamics keep k dt). The MPC sets t0 to
      * the time since its first cycle, so that time-varying references (TermQuadTracking, timed
