@@ -21,6 +21,7 @@ if(NOT TARGET ct_optcon_test_support)
   target_link_libraries(ct_optcon_test_support PUBLIC ct::optcon)
 endif()
 ct_add_benchmark(bench_nlocp optcon/NLOptConBenchmark.cpp LIBS ct_optcon_test_support)
+ct_add_benchmark(bench_dms optcon/DmsBenchmark.cpp LIBS ct_optcon_test_support)
 
 # Rigid-body dynamics, with Orocos KDL as the baseline (a test-only dependency, as in tests/rbd).
 find_package(orocos_kdl REQUIRED CONFIG)

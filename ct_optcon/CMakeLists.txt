@@ -16,7 +16,9 @@ ct_add_module(optcon
   src/nlp/NlpSolver.cpp
   src/nlp/NlpSolverSettings.cpp
   src/nlp/IpoptSolver.cpp
-  src/nlp/NloptSolver.cpp)
+  src/nlp/NloptSolver.cpp
+  src/dms/DmsSettings.cpp
+  src/dms/Instantiations.cpp)
 target_link_libraries(ct_optcon PUBLIC ct_core PRIVATE ${LAPACK_LIBRARIES})
 
 # The NLP solvers are linked privately: their headers stay inside libct_optcon.

@@ -29,6 +29,8 @@ ct_add_example(control_simulator)
 ct_add_example(lqr_oscillator LIBS ct::optcon PLOT open_position,lqr_position,lqr_force)
 ct_add_example(ilqr_pendulum LIBS ct::optcon PLOT angle,rate,torque)
 ct_add_example(gnms_quadrotor LIBS ct::optcon PLOT x,y,z)
+ct_add_example(dms_oscillator LIBS ct::optcon
+               PLOT held_position,held_force,linear_position,linear_force)
 ct_add_example(quadrotor_nmpc LIBS ct::optcon ct::models PLOT x,y,z)
 ct_add_example(hya_reaching LIBS ct::models PLOT ee_x,ee_y,ee_z,target_x,target_y,target_z)
 ct_add_example(hyq_nmpc LIBS ct::models)

@@ -24,7 +24,10 @@ set(OPTCON_TESTS
   nloc/SoftConstraintTest
   mpc/MpcTest
   mpc/MpcQuadrotorTest
-  nlp/NlpSolverTest)
+  nlp/NlpSolverTest
+  dms/DmsSolverTest
+  dms/DmsDerivativesTest
+  dms/DmsMpcTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.
 add_library(ct_optcon_test_pendulum STATIC nloc/SolverInstantiations.cpp)
 target_link_libraries(ct_optcon_test_pendulum PUBLIC ct::optcon)

@@ -76,7 +76,9 @@ void IpoptSettings::validate() const {
     checkPositive(restoAcceptableTol_, "IpoptSettings", "restoAcceptableTol_");
     checkPositive(derivativeTestTol_, "IpoptSettings", "derivativeTestTol_");
     checkPositive(derivativeTestPerturbation_, "IpoptSettings", "derivativeTestPerturbation_");
-    checkPositive(point_perturbation_radius_, "IpoptSettings", "point_perturbation_radius_");
+    if (!(point_perturbation_radius_ >= 0.0) || !std::isfinite(point_perturbation_radius_))
+        throw ct::Error("IpoptSettings: point_perturbation_radius_ must be finite and >= 0, got " +
+                        std::to_string(point_perturbation_radius_));
     checkPositive(maxCpuTime_, "IpoptSettings", "maxCpuTime_");
     if (max_iter_ < 0 || max_iter_ > kMaxIterations)
         throw ct::Error("IpoptSettings: max_iter_ must be in [0, " +
@@ -212,12 +214,7 @@ void NlpSolverSettings::load(const std::string& filename, bool verbose, const st
         apply(sub, h, rn);
     };
     apply(*block, top, r, {{"ipopt", ipopt}, {"nlopt", nlopt}});
-    try {
-        s.validate();
-    } catch (const ct::Error& e) {
-        throw ct::Error("settings file '" + filename + "', block '" + ns + "': " + e.what());
-    }
-    *this = s;
+    detail::acceptLoaded(*this, s, filename, ns);
     if (verbose)
         print();
 }

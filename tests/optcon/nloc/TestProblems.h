@@ -10,6 +10,7 @@
 // Compiled once in SolverInstantiations*.cpp (the ct_optcon_test_pendulum and _support libraries).
 extern template class ct::optcon::NLOptConSolver<2, 1>;
 extern template class ct::optcon::NLOptConSolver<12, 4>;
+extern template class ct::optcon::DmsSolver<2, 1>;
 
 namespace ct_test {
 

@@ -1,7 +1,7 @@
 #pragma once
 
 // Umbrella header of ct_optcon: cost functions, problems, LQR, LQ solvers and the Gauss-Newton
-// shooting solvers, and MPC around them.
+// shooting solvers, the NLP interface and DMS, and MPC around them.
 
 #include <ct/core/core.h>
 
@@ -19,6 +19,7 @@
 #include "costfunction/term/TermQuadratic.h"
 #include "costfunction/term/TermSmoothAbs.h"
 #include "costfunction/term/TermStateBarrier.h"
+#include "dms/dms.h"
 #include "lq/GNRiccatiSolver.h"
 #include "lq/RiccatiIPMSolver.h"
 #include "lqr/CARE.h"
@@ -27,6 +28,7 @@
 #include "lqr/LQR.h"
 #include "mpc/MPC.h"
 #include "nloc/NLOptConSolver.h"
+#include "nlp/nlp.h"
 #include "problem/ContinuousOptConProblem.h"
 #include "problem/DiscreteOptConProblem.h"
 #include "problem/LQOCProblem.h"

@@ -32,7 +32,7 @@ struct IpoptSettings {
     std::string derivativeTest_ = "none";
     double derivativeTestTol_ = 1e-4;
     double derivativeTestPerturbation_ = 1e-8;
-    double point_perturbation_radius_ = 10;
+    double point_perturbation_radius_ = 10;     //!< 0: check at the start point itself
     std::string linearSystemScaling_ = "none";  //!< linear_system_scaling
     std::string linear_solver_ = "mumps";       //!< Debian's Ipopt has MUMPS
     double maxCpuTime_ = 1e6;                   //!< max_cpu_time (s)
