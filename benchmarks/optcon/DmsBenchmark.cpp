@@ -51,8 +51,10 @@ void solveWith(benchmark::State& state, const ContinuousOptConProblem<N_STATE, N
         for (auto _ : state) {
             solver.setInitialGuess(guess);
             const auto start = std::chrono::steady_clock::now();
-            if (!solver.solve())
+            if (!solver.solve()) {
                 state.SkipWithError("GNMS did not converge");
+                break;
+            }
             seconds +=
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             iterations += solver.getIterationRecords().size();
@@ -65,8 +67,15 @@ void solveWith(benchmark::State& state, const ContinuousOptConProblem<N_STATE, N
             const double h0 = solver.getNlp()->hessianSeconds();
             solver.setInitialGuess(guess);
             const auto start = std::chrono::steady_clock::now();
-            if (!solver.solve())
-                state.SkipWithError("DMS did not converge");
+            try {
+                if (!solver.solve()) {
+                    state.SkipWithError("DMS stopped at the iteration limit");
+                    break;
+                }
+            } catch (const ct::Error& e) {
+                state.SkipWithError(e.what());
+                break;
+            }
             seconds +=
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             iterations += solver.getIterationCount();

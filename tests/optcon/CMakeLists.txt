@@ -29,7 +29,7 @@ set(OPTCON_TESTS
   dms/DmsDerivativesTest
   dms/DmsMpcTest)
 # The solver instantiations the tests share, compiled once: the pendulum's and the quadrotor's.
-add_library(ct_optcon_test_pendulum STATIC nloc/SolverInstantiations.cpp)
+add_library(ct_optcon_test_pendulum STATIC nloc/SolverInstantiations.cpp dms/DmsInstantiations.cpp)
 target_link_libraries(ct_optcon_test_pendulum PUBLIC ct::optcon)
 add_library(ct_optcon_test_support STATIC nloc/SolverInstantiationsQuadrotor.cpp)
 target_link_libraries(ct_optcon_test_support PUBLIC ct_optcon_test_pendulum)
@@ -43,3 +43,4 @@ endforeach()
 
 # Multi-threaded solver iterations, also run under ThreadSanitizer (.ci/run).
 ct_add_test(optcon_MultiThreadTest nloc/MultiThreadTest.cpp LABELS tsan LIBS ct_optcon_test_pendulum)
+ct_add_test(optcon_DmsThreadsTest dms/DmsThreadsTest.cpp LABELS tsan LIBS ct_optcon_test_pendulum)

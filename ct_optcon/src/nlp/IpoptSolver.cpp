@@ -9,9 +9,10 @@
 
 #include <cstdarg>
 #include <cstdio>
-#include <regex>
+#include <cstdlib>
 #endif
 
+#include <algorithm>
 #include <string>
 
 namespace ct {
@@ -327,6 +328,15 @@ void IpoptSolver::prepareWarmStart(size_t maxIterations) {
 }
 
 bool IpoptSolver::solve() {
+    // The bounds are checked here, not inside Ipopt: Ipopt 3.11 leaks its index arrays when
+    // get_bounds_info fails, and the message is clearer from here.
+    {
+        const Eigen::Index n = static_cast<Eigen::Index>(nlp_->getVarCount());
+        const Eigen::Index m = static_cast<Eigen::Index>(nlp_->getConstraintsCount());
+        Eigen::VectorXd lb(std::max<Eigen::Index>(n, m)), ub(lb.size());
+        MapVec gl(lb.data(), m), gu(ub.data(), m);
+        nlp_->getConstraintBounds(gl, gu, static_cast<size_t>(m));
+    }
     NlpAdapter& a = *impl_->adapter;
     a.firstError.clear();
     impl_->journal->text.clear();
@@ -346,11 +356,11 @@ int IpoptSolver::derivativeCheckErrors() const {
     const std::string& text = impl_->journal->text;
     if (text.find("No errors detected by derivative checker") != std::string::npos)
         return 0;
-    static const std::regex detected("Derivative checker detected ([0-9]+) error");
-    std::smatch m;
-    if (std::regex_search(text, m, detected))
-        return std::stoi(m[1].str());
-    return -1;
+    const std::string detected = "Derivative checker detected ";
+    const size_t at = text.find(detected);
+    if (at == std::string::npos)
+        return -1;
+    return std::atoi(text.c_str() + at + detected.size());
 }
 
 #else  // CT_WITH_IPOPT

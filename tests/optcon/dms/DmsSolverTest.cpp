@@ -171,21 +171,6 @@ TEST(DmsSolverTest, NloptSolvesASmallProblemLikeIpopt) {
     }
 }
 
-TEST(DmsSolverTest, ThreadsGiveTheSameSolution) {
-    const auto problem = pendulumProblem(3.0);
-    DmsSettings s = dmsSettings(30, 3.0, 0.01);
-    Dms one(problem, s);
-    s.nThreads_ = 3;
-    Dms three(problem, s);
-    one.setInitialGuess(pendulumGuess(30, 0.1, true));
-    three.setInitialGuess(pendulumGuess(30, 0.1, true));
-    ASSERT_TRUE(one.solve());
-    ASSERT_TRUE(three.solve());
-    // The shots are integrated independently: the same arithmetic on any thread.
-    EXPECT_EQ(one.getIterationCount(), three.getIterationCount());
-    EXPECT_EQ(maxStateDifference(one.getStates(), three.getStates()), 0.0);
-}
-
 TEST(DmsSolverTest, BadInputGivesClearErrors) {
     const auto problem = oscillatorProblem();
     DmsSettings s = dmsSettings(25, 5.0, 0.01);

@@ -3,4 +3,3 @@
 #include "TestProblems.h"
 
 template class ct::optcon::NLOptConSolver<2, 1>;
-template class ct::optcon::DmsSolver<2, 1>;
