@@ -112,18 +112,27 @@ int run(const std::vector<std::string>& args, const std::string& logPath) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-// Loads a library and checks its recorded hash; nullptr if it does not load or does not match.
-void* tryLoad(const std::string& path, const std::string& hash) {
+// Loads a library and checks its recorded hash; nullptr if it does not load or does not match,
+// with the reason in `why` (the loader's own message when dlopen failed).
+void* tryLoad(const std::string& path, const std::string& hash, std::string* why = nullptr) {
+    auto fail = [&](const std::string& reason) -> void* {
+        if (why)
+            *why = reason;
+        return nullptr;
+    };
     if (::access(path.c_str(), R_OK) != 0)
-        return nullptr;
+        return fail("it is not readable");
     void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle)
-        return nullptr;
+    if (!handle) {
+        // dlerror() clears the message it returns: read it once.
+        const char* message = ::dlerror();
+        return fail(message ? message : "dlopen failed without a message");
+    }
     using HashFn = const char* (*)();
     auto fn = reinterpret_cast<HashFn>(::dlsym(handle, "ct_source_hash"));
     if (!fn || hash != fn()) {
         ::dlclose(handle);
-        return nullptr;
+        return fail("its recorded source hash does not match");
     }
     return handle;
 }
@@ -216,10 +225,10 @@ std::shared_ptr<JitLibrary> JitCompiler::compile(const std::string& name, const 
     if (std::rename(tmpLib.c_str(), libPath.c_str()) != 0)
         throw ct::Error("JIT cache: cannot move the library to '" + libPath +
                         "': " + std::strerror(errno));
-    handle = tryLoad(libPath, hash);
+    std::string why;
+    handle = tryLoad(libPath, hash, &why);
     if (!handle)
-        throw ct::Error("JIT: the compiled library '" + libPath + "' does not load: " +
-                        std::string(::dlerror() ? ::dlerror() : "hash mismatch"));
+        throw ct::Error("JIT: the compiled library '" + libPath + "' does not load: " + why);
     return std::shared_ptr<JitLibrary>(new JitLibrary(handle, libPath));
 }
 

@@ -24,8 +24,9 @@ void mpc_settings::validate() const {
     std::ostringstream os;
     if (mpc_mode_ < FIXED_FINAL_TIME || mpc_mode_ > RECEDING_HORIZON_WITH_FIXED_FINAL_TIME)
         os << "unknown mpc_mode_ " << int(mpc_mode_);
-    else if (!(stateForwardIntegration_dt_ > 0.0) || !std::isfinite(stateForwardIntegration_dt_))
-        os << "stateForwardIntegration_dt_ must be finite and > 0, got "
+    else if (!(stateForwardIntegration_dt_ >= 1e-6) || !std::isfinite(stateForwardIntegration_dt_))
+        os << "stateForwardIntegration_dt_ must be finite and >= 1e-6 s (a smaller step means "
+              "millions of integration steps per cycle), got "
            << stateForwardIntegration_dt_;
     else if (!(delayMeasurementMultiplier_ >= 0.0) || !std::isfinite(delayMeasurementMultiplier_))
         os << "delayMeasurementMultiplier_ must be finite and >= 0, got "

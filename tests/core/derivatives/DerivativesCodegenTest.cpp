@@ -362,6 +362,22 @@ TEST(DerivativesCodegen, CompilerAndCacheErrorsSayWhichAndWhere) {
     EXPECT_THROW(cg.compileJIT("not an identifier", ct_test::jitTestSettings()), ct::Error);
 }
 
+TEST(JitCompiler, ALibraryThatCompilesButDoesNotLoadGivesTheLoadersMessage) {
+    // Shared libraries may leave symbols undefined; dlopen(RTLD_NOW) then refuses this one.
+    const std::string source =
+        "extern double ct_test_undefined_symbol(double);\n"
+        "double ct_test_unloadable(double x) { return ct_test_undefined_symbol(x); }\n";
+    try {
+        ct::core::codegen::JitCompiler::compile("ct_test_unloadable", source,
+                                                ct_test::jitTestSettings());
+        ADD_FAILURE() << "no ct::Error thrown";
+    } catch (const ct::Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("does not load"), std::string::npos) << what;
+        EXPECT_NE(what.find("ct_test_undefined_symbol"), std::string::npos) << what;
+    }
+}
+
 TEST(DerivativesCodegen, BranchingFunctionFailsAtTracing) {
     auto branchy = [](const auto& x, auto& y) {
         if (x(0) > 0.0)

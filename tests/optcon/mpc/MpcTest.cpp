@@ -108,6 +108,15 @@ TEST(MpcSettings, LoadsAndRejects) {
     EXPECT_THROW(s.load(file, "missing"), ct::Error);
     // A rejected file leaves the settings as they were.
     EXPECT_EQ(s.fixedDelayUs_, 2500);
+    // A forward-integration step so small that every cycle would take millions of steps.
+    mpc_settings tiny;
+    tiny.stateForwardIntegration_dt_ = 1e-9;
+    try {
+        tiny.validate();
+        ADD_FAILURE() << "no exception";
+    } catch (const ct::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("stateForwardIntegration_dt_"), std::string::npos);
+    }
 }
 
 TEST(MpcPolicyHandler, ShiftedPolicyEqualsThePreviousOnTheOverlap) {
@@ -350,6 +359,79 @@ TEST(MPC, KeepsTheLastGoodPolicyWhenTheSolverFails) {
     EXPECT_EQ(mpc.numShiftedWarmStarts(), 5);
     EXPECT_FALSE(mpc.lastFailure().empty());
     EXPECT_NE(mpc.mpcSummary().find("solver failures 3"), std::string::npos) << mpc.mpcSummary();
+}
+
+namespace {
+//! The double integrator whose dynamics throw a std::runtime_error (not a ct::Error) while
+//! `broken` is set: a user's model that fails in its own way.
+class Throwing : public ct::core::LTISystem<2, 1> {
+public:
+    explicit Throwing(std::shared_ptr<bool> broken)
+        : LTISystem<2, 1>((Eigen::Matrix2d() << 0, 1, 0, 0).finished(), Eigen::Vector2d(0, 1)),
+          broken_(std::move(broken)) {}
+    Throwing* clone() const override { return new Throwing(*this); }
+    void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
+                                   StateVectorT& dx) override {
+        if (*broken_)
+            throw std::runtime_error("the user's model failed");
+        LTISystem<2, 1>::computeControlledDynamics(x, t, u, dx);
+    }
+
+private:
+    std::shared_ptr<bool> broken_;
+};
+}  // namespace
+
+TEST(MPC, AnyExceptionOfTheModelGivesTheLastGoodPolicy) {
+    const LQSetup lq;
+    const double dt = 0.01;
+    auto broken = std::make_shared<bool>(false);
+    auto problem = lq.problem(0.5, Eigen::Vector2d(1, 0));
+    problem.setNonlinearSystem(std::make_shared<Throwing>(broken));
+    MPC<Solver> mpc(problem, rtiSettings(dt));
+    mpc.setInitialGuess(zeroGuess(50, dt));
+    Policy policy, good;
+    double tp = 0, tGood = 0;
+    for (int k = 0; k < 6; ++k) {
+        const double t = dt * k;
+        *broken = (k == 2 || k == 3);
+        bool ok = false;
+        EXPECT_NO_THROW({
+            mpc.prepareIteration(t);
+            ok = mpc.finishIteration(Eigen::Vector2d(1, 0), t, policy, tp);
+        }) << k;
+        if (*broken) {
+            EXPECT_FALSE(ok) << k;
+            EXPECT_EQ(policy.uff()[0], good.uff()[0]) << k;
+            EXPECT_DOUBLE_EQ(tp, tGood);
+            EXPECT_NE(mpc.lastFailure().find("the user's model failed"), std::string::npos);
+        } else {
+            EXPECT_TRUE(ok) << k;
+            good = policy;
+            tGood = tp;
+        }
+    }
+    EXPECT_EQ(mpc.numFailures(), 2);
+}
+
+TEST(MPC, AJumpInTimeOfAnySizeIsACycleLikeAnyOther) {
+    // From t = 0.02 to t = 1e12 s (1e14 stages of dt): the warm start holds the last values, the
+    // stage index never overflows, and the solve from the measured state goes on.
+    const LQSetup lq;
+    const double dt = 0.01;
+    MPC<Solver> mpc(lq.problem(0.5, Eigen::Vector2d(1, 0)), rtiSettings(dt));
+    mpc.setInitialGuess(zeroGuess(50, dt));
+    Policy policy;
+    double tp = 0;
+    for (double t : {0.0, 0.01, 0.02, 1e12, 1e12 + 0.01}) {
+        mpc.prepareIteration(t);
+        ASSERT_TRUE(mpc.finishIteration(Eigen::Vector2d(1, 0), t, policy, tp)) << t;
+        EXPECT_DOUBLE_EQ(tp, t);
+        for (const auto& u : policy.uff())
+            ASSERT_TRUE(std::isfinite(u(0)));
+    }
+    // The LQR feedback at x = (1, 0): the first control of the last cycle's plan.
+    EXPECT_NEAR(policy.uff()[0](0), (lq.K * Eigen::Vector2d(1, 0))(0), 1e-6);
 }
 
 TEST(MPC, RejectsBadUse) {

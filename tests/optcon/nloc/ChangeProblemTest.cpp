@@ -106,3 +106,45 @@ TEST(ChangeProblem, ShiftIterateEqualsTheRolloutOfTheShiftedGuess) {
     b.runIteration();
     EXPECT_NEAR(a.getCost(), b.getCost(), 1e-9 * b.getCost());
 }
+
+TEST(ChangeProblem, ANewSystemIsLinearisedWhenTheProblemMadeItsLinearizer) {
+    // The pendulum without Jacobians: the problem differentiates it numerically. After
+    // setNonlinearSystem, those Jacobians must be the new system's (a heavier, damped pendulum
+    // written as an LTI around hanging: here simply x'' = -4 x - x' + 2 u).
+    Eigen::Matrix2d A;
+    A << 0, 1, -4, -1;
+    const Eigen::Vector2d B(0, 2);
+    auto lti = std::make_shared<ct::core::LTISystem<2, 1>>(A, B);
+    ContinuousOptConProblem<2, 1> problem(kK * kDt, Eigen::Vector2d::Zero(),
+                                          std::make_shared<ct_test::Pendulum<>>(),
+                                          ct_test::pendulumCost<2, 1>());
+    problem.setNonlinearSystem(lti);
+    const Eigen::Vector2d x(0.3, -0.2);
+    const Eigen::Matrix<double, 1, 1> u(0.5);
+    EXPECT_LT((problem.getLinearSystem()->getDerivativeState(x, u) - A).cwiseAbs().maxCoeff(),
+              1e-6);
+    EXPECT_LT((problem.getLinearSystem()->getDerivativeControl(x, u) - B).cwiseAbs().maxCoeff(),
+              1e-6);
+    // A linear system the user gave stays, whatever the nonlinear system.
+    ContinuousOptConProblem<2, 1> given = ct_test::pendulumProblem(kK * kDt);
+    const auto linear = given.getLinearSystem();
+    given.setNonlinearSystem(lti);
+    EXPECT_EQ(given.getLinearSystem(), linear);
+
+    // The solver: after changeNonlinearSystem it solves the new problem, as a fresh solver does.
+    NLOptConSettings s = ct_test::tightSettings(NLOptConSettings::GNMS, 1, kDt);
+    NLOptConSolver<2, 1> changed(
+        ContinuousOptConProblem<2, 1>(kK * kDt, Eigen::Vector2d::Zero(),
+                                      std::make_shared<ct_test::Pendulum<>>(),
+                                      ct_test::pendulumCost<2, 1>()),
+        s);
+    changed.setInitialGuess(ct_test::pendulumGuess(kK, kDt, true));
+    changed.changeNonlinearSystem(lti);
+    ASSERT_TRUE(changed.solve()) << changed.summary();
+    NLOptConSolver<2, 1> fresh(ContinuousOptConProblem<2, 1>(kK * kDt, Eigen::Vector2d::Zero(), lti,
+                                                             ct_test::pendulumCost<2, 1>()),
+                               s);
+    fresh.setInitialGuess(ct_test::pendulumGuess(kK, kDt, true));
+    ASSERT_TRUE(fresh.solve());
+    EXPECT_NEAR(changed.getCost(), fresh.getCost(), 1e-8 * fresh.getCost());
+}

@@ -128,10 +128,12 @@ void MPC<SOLVER>::prepareIteration(double t) {
         bool shifted = false;
         const double stages = (tStart - tPolicy_) / dt;
         const PolicyHandlerT& handler = *handler_;
+        // A shift is whole stages within the horizon (a jump in t by more than that, however
+        // large, rolls the held last values out instead of overflowing the stage index).
         const bool inPlace = warm && solverHoldsPolicy_ && sameStages &&
                              !mpcSettings_.postTruncation_ &&
-                             typeid(handler) == typeid(PolicyHandlerT) &&
-                             std::abs(stages - std::round(stages)) < 1e-6;
+                             typeid(handler) == typeid(PolicyHandlerT) && stages > 0.0 &&
+                             stages < double(K_) && std::abs(stages - std::round(stages)) < 1e-6;
         solverHoldsPolicy_ = false;  // before the shift: a throw must not leave it set
         if (inPlace)
             shifted = solver_->shiftIterate(static_cast<int>(std::lround(stages)));
@@ -142,8 +144,9 @@ void MPC<SOLVER>::prepareIteration(double t) {
                 warm ? handler_->designWarmStartingPolicy(tStart - tPolicy_, K_, dt, lastPolicy_)
                      : handler_->designWarmStartingPolicy(0.0, K_, dt, initialGuess_));
         solver_->prepareIteration();
-    } catch (const ct::Error& e) {
-        // finishIteration reports it; the solver is rebuilt from a guess next cycle.
+    } catch (const std::exception& e) {
+        // Any error (a user's model may throw anything): finishIteration reports it; the solver
+        // is rebuilt from a guess next cycle.
         lastFailure_ = e.what();
     }
     prepared_ = true;
@@ -159,7 +162,14 @@ typename MPC<SOLVER>::StateVectorT MPC<SOLVER>::forwardIntegrate(const StateVect
         std::make_shared<detail::TimeShiftedPolicy<STATE_DIM, CONTROL_DIM>>(lastPolicy_, tPolicy_));
     core::Integrator<STATE_DIM> integrator(forwardSystem_,
                                            mpcSettings_.stateForwardIntegratorType_);
-    const int steps = std::max(1, int(std::ceil(delay / mpcSettings_.stateForwardIntegration_dt_)));
+    const double stepCount = std::ceil(delay / mpcSettings_.stateForwardIntegration_dt_);
+    if (stepCount > double(kMaxForwardSteps))
+        throw ct::Error("MPC: compensating a delay of " + std::to_string(delay) +
+                        " s with stateForwardIntegration_dt_ = " +
+                        std::to_string(mpcSettings_.stateForwardIntegration_dt_) + " s needs " +
+                        std::to_string(stepCount) + " steps, more than " +
+                        std::to_string(kMaxForwardSteps) + " per cycle");
+    const int steps = std::max(1, int(stepCount));
     StateVectorT y = x;
     integrator.integrate_n_steps(y, t, steps, delay / steps);
     return y;
@@ -193,7 +203,7 @@ bool MPC<SOLVER>::finishIteration(const StateVectorT& x, double t, PolicyT& newP
                 ok = false;
                 failure = "solver status " + toString(status) + ": " + solver_->getLastError();
             }
-        } catch (const ct::Error& e) {
+        } catch (const std::exception& e) {
             ok = false;
             failure = e.what();
         }

@@ -90,6 +90,8 @@ public:
     void resetMpc();
 
 private:
+    //! Forward integration steps per cycle past which the delay compensation is an error.
+    static constexpr int kMaxForwardSteps = 100000;
     double delaySeconds() const;
     //! x integrated from time t over `delay` under the running policy.
     StateVectorT forwardIntegrate(const StateVectorT& x, double t, double delay);

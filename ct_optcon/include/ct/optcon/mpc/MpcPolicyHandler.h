@@ -40,7 +40,9 @@ public:
         typename PolicyT::ControlArrayT u(K);
         typename PolicyT::FeedbackArrayT L(K);
         for (int k = 0; k <= K; ++k) {
-            const double s = std::max(0.0, (k * dt + shift) / dtLast);
+            // Past the last stage the last values hold: clamp before any conversion to int, so
+            // that a jump in time of any size cannot overflow the stage index.
+            const double s = std::min(std::max(0.0, (k * dt + shift) / dtLast), double(Klast));
             // Round first so that whole-stage shifts hit the stored stages exactly.
             const double sr = std::round(s);
             const double pos = std::abs(s - sr) < 1e-9 ? sr : s;

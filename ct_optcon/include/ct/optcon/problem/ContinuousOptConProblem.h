@@ -46,9 +46,11 @@ public:
           system_(std::move(nonlinearSystem)),
           linearSystem_(std::move(linearSystem)),
           cost_(std::move(costFunction)) {
-        if (system_ && !linearSystem_)
+        if (system_ && !linearSystem_) {
             linearSystem_ =
                 std::make_shared<core::SystemLinearizer<STATE_DIM, CONTROL_DIM>>(system_);
+            ownLinearizer_ = true;
+        }
         verify();
     }
     //! As above, with constraint containers (each may be null).
@@ -103,13 +105,30 @@ public:
         verify();
     }
     const SystemPtr& getNonlinearSystem() const { return system_; }
+    /**
+     * A new system; when the problem made its own numerical linearizer (none was given), that
+     * linearizer now differentiates the new system. A linear system set by the user stays.
+     */
     void setNonlinearSystem(const SystemPtr& s) {
+        const SystemPtr oldSystem = system_;
+        const LinearPtr oldLinear = linearSystem_;
         system_ = s;
-        verify();
+        try {
+            if (ownLinearizer_ && s)
+                linearSystem_ = std::make_shared<core::SystemLinearizer<STATE_DIM, CONTROL_DIM>>(s);
+            verify();
+        } catch (...) {
+            // Nothing changes when the new system does not fit.
+            system_ = oldSystem;
+            linearSystem_ = oldLinear;
+            throw;
+        }
     }
     const LinearPtr& getLinearSystem() const { return linearSystem_; }
+    //! The linear system (Jacobians) from now on; the problem no longer makes its own.
     void setLinearSystem(const LinearPtr& s) {
         linearSystem_ = s;
+        ownLinearizer_ = false;
         verify();
     }
     const CostPtr& getCostFunction() const { return cost_; }
@@ -127,6 +146,7 @@ private:
     SystemPtr system_;
     LinearPtr linearSystem_;
     CostPtr cost_;
+    bool ownLinearizer_ = false;  // linearSystem_ is the SystemLinearizer made for system_
 };
 
 //! The original toolbox's name for the continuous-time problem.
