@@ -40,9 +40,16 @@ protected:
     }
     void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* format,
                     va_list ap) override {
-        char buffer[1024];
-        std::vsnprintf(buffer, sizeof buffer, format, ap);
-        text += buffer;
+        va_list copy;
+        va_copy(copy, ap);
+        const int length = std::vsnprintf(nullptr, 0, format, copy);
+        va_end(copy);
+        if (length <= 0)
+            return;
+        std::string line(static_cast<size_t>(length) + 1, '\0');
+        std::vsnprintf(&line[0], line.size(), format, ap);
+        line.pop_back();
+        text += line;
     }
     void FlushBufferImpl() override {}
 };
@@ -281,8 +288,13 @@ void IpoptSolver::configure(const NlpSolverSettings& settings) {
             "of the Lagrangian; use 'limited-memory'");
     // A fresh application: options set before do not linger (warm start, iteration limits).
     impl_->app = IpoptApplicationFactory();
-    impl_->journal = new CaptureJournal();
-    impl_->app->Jnlst()->AddJournal(Ipopt::GetRawPtr(impl_->journal));
+    // The derivative checker's verdict is read from a journal of our own; only then is one kept
+    // (formatting every iteration's output costs time in MPC loops).
+    impl_->journal = nullptr;
+    if (s.derivativeTest_ != "none") {
+        impl_->journal = new CaptureJournal();
+        impl_->app->Jnlst()->AddJournal(Ipopt::GetRawPtr(impl_->journal));
+    }
     Ipopt::SmartPtr<Ipopt::OptionsList> o = impl_->app->Options();
     o->SetNumericValue("tol", s.tol_);
     o->SetNumericValue("constr_viol_tol", s.constr_viol_tol_);
@@ -323,6 +335,9 @@ void IpoptSolver::prepareWarmStart(size_t maxIterations) {
     o->SetNumericValue("warm_start_slack_bound_push", 1e-9);
     o->SetNumericValue("warm_start_mult_bound_push", 1e-9);
     o->SetNumericValue("mu_init", 1e-6);
+    if (maxIterations > size_t(1000000))
+        throw ct::Error("IpoptSolver::prepareWarmStart: maxIterations must be <= 1e6, got " +
+                        std::to_string(maxIterations));
     o->SetIntegerValue("max_iter", static_cast<int>(maxIterations));
     impl_->adapter->warmStart = true;
 }
@@ -339,7 +354,8 @@ bool IpoptSolver::solve() {
     }
     NlpAdapter& a = *impl_->adapter;
     a.firstError.clear();
-    impl_->journal->text.clear();
+    if (Ipopt::IsValid(impl_->journal))
+        impl_->journal->text.clear();
     records_.clear();
     const Ipopt::ApplicationReturnStatus s = impl_->app->OptimizeTNLP(impl_->adapter);
     status_ = statusOf(s);
@@ -353,6 +369,8 @@ bool IpoptSolver::solve() {
 }
 
 int IpoptSolver::derivativeCheckErrors() const {
+    if (!Ipopt::IsValid(impl_->journal))
+        return -1;
     const std::string& text = impl_->journal->text;
     if (text.find("No errors detected by derivative checker") != std::string::npos)
         return 0;

@@ -218,13 +218,18 @@ void NloptSolver::configure(const NlpSolverSettings& settings) {
 void NloptSolver::prepareWarmStart(size_t maxIterations) {
     if (status_ == NlpStatus::NOT_STARTED)
         throw ct::Error("NloptSolver::prepareWarmStart: no solve to start from yet");
-    settings_.nloptSettings_.maxEvaluations_ = static_cast<int>(maxIterations);
+    if (maxIterations < 1 || maxIterations > size_t(100000000))
+        throw ct::Error("NloptSolver::prepareWarmStart: maxIterations must be in [1, 1e8], got " +
+                        std::to_string(maxIterations));
+    warmMaxEvaluations_ = static_cast<int>(maxIterations);  // for the next solve only
     warmStart_ = true;
 }
 
 bool NloptSolver::solve() {
     Impl& d = *impl_;
-    const NloptSettings& s = settings_.nloptSettings_;
+    NloptSettings s = settings_.nloptSettings_;
+    if (warmStart_)
+        s.maxEvaluations_ = warmMaxEvaluations_;
     const unsigned n = static_cast<unsigned>(d.n);
     nlopt::algorithm algorithm = nlopt::LD_SLSQP;
     if (s.algorithm_ == NloptAlgorithm::MMA)

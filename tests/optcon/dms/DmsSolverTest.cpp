@@ -107,6 +107,20 @@ TEST(DmsSolverTest, EverySplineAndCostEvaluatorConverges) {
                 simulateControls(dms, spline == DmsSettings::PIECEWISE_LINEAR);
             EXPECT_LT((x - dms.getStates().back()).cwiseAbs().maxCoeff(), 1e-7)
                 << toString(spline) << " " << toString(evaluator);
+            // The policy gives the spline itself: held, or the line, also on the last shot.
+            auto policy = dms.getSolution();
+            const auto& u = dms.getControls();
+            Eigen::Matrix<double, 1, 1> uPolicy;
+            for (double t : {0.05, 2.13, 4.95, 4.999}) {
+                policy.computeControl(Eigen::Vector2d::Zero(), t, uPolicy);
+                const int shot = std::min(int(t / 0.2), 24);
+                const double w = t / 0.2 - shot;
+                const double expected =
+                    spline == DmsSettings::ZERO_ORDER_HOLD
+                        ? u[size_t(shot)](0)
+                        : (1 - w) * u[size_t(shot)](0) + w * u[size_t(shot) + 1](0);
+                EXPECT_NEAR(uPolicy(0), expected, 1e-9) << toString(spline) << " t = " << t;
+            }
         }
     // The four transcriptions of one continuous problem: costs within a few percent.
     for (double c : costs)
@@ -197,6 +211,15 @@ TEST(DmsSolverTest, BadInputGivesClearErrors) {
     EXPECT_CT_ERROR(Dms(problem, with([](DmsSettings& b) { b.nThreads_ = 100000; })), "nThreads_");
     Dms dms(problem, s);
     EXPECT_CT_ERROR(dms.solve(), "setInitialGuess first");
+    EXPECT_CT_ERROR(dms.getSolution(), "no solution yet");
+    // A step so small that one shot would take 2e8 steps: an error naming the limit, not a hang.
+    Dms tiny(problem, with([](DmsSettings& b) { b.dt_sim_ = 1e-9; }));
+    tiny.setInitialGuess(restGuess(25, 0.2));
+    EXPECT_CT_ERROR(tiny.solve(), "maxStepsPerShot_");
+    // The cost's clock survives a new configuration.
+    dms.setCostTimeOffset(1.5);
+    dms.configure(s);
+    EXPECT_EQ(dms.getCostTimeOffset(), 1.5);
     EXPECT_CT_ERROR(dms.setInitialGuess(restGuess(24, 0.2)), "24 controls", "25 shots");
     EXPECT_CT_ERROR(dms.changeTimeHorizon(-1.0), "tf");
     EXPECT_CT_ERROR(dms.changeInitialState(Eigen::Vector2d(NAN, 0)), "x0");

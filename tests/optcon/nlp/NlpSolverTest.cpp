@@ -182,6 +182,13 @@ TEST(NloptSolverTest, EvaluationLimitIsAStopNotAnError) {
     EXPECT_FALSE(solver.solve());
     EXPECT_EQ(solver.getStatus(), NlpStatus::MAX_ITERATIONS);
     EXPECT_EQ(solver.getIterationCount(), 3);
+    // A warm start limits the next solve only, and 0 evaluations is not a limit.
+    EXPECT_CT_ERROR(solver.prepareWarmStart(0), "maxIterations");
+    solver.prepareWarmStart(2);
+    EXPECT_FALSE(solver.solve());
+    EXPECT_EQ(solver.getIterationCount(), 2);
+    EXPECT_FALSE(solver.solve());
+    EXPECT_EQ(solver.getIterationCount(), 3);
 }
 
 TEST(NlpSolverSettingsTest, ValidationAndLoading) {

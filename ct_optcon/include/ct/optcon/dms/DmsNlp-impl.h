@@ -180,13 +180,20 @@ void DmsNlp<N, M>::addConstraintHessian(int node, const Eigen::Ref<const Eigen::
                                         Eigen::MatrixXd& block) {
     const bool terminal = node == N_;
     const int q = terminal ? n_ : n_ + m_;
-    Eigen::VectorXd v(q), colP(q), colM(q);
-    v.head(n_) = xNode(node);
+    ConstraintHessianWork& w = constraintWork_;
+    w.v.resize(q);  // no allocation after the first call of each size
+    w.vp.resize(q);
+    w.colP.resize(q);
+    w.colM.resize(q);
+    w.v.head(n_) = xNode(node);
     if (!terminal)
-        v.tail(m_) = uNode(node);
-    auto gradient = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
-        xTmp_ = at.head(n_);
-        uTmp_ = terminal ? uZero_ : ControlVectorT(at.tail(m_));
+        w.v.tail(m_) = uNode(node);
+    auto gradient = [&](Eigen::VectorXd& out) {
+        xTmp_ = w.vp.head(n_);
+        if (terminal)
+            uTmp_ = uZero_;
+        else
+            uTmp_ = w.vp.tail(m_);
         general_->setCurrentStateAndControl(xTmp_, uTmp_, node * h_);
         if (terminal) {
             out.noalias() = general_->jacobianStateTerminal().transpose() * lambda;
@@ -196,15 +203,18 @@ void DmsNlp<N, M>::addConstraintHessian(int node, const Eigen::Ref<const Eigen::
         }
     };
     for (int k = 0; k < q; ++k) {
-        const double e = 1e-6 * std::max(1.0, std::abs(v(k)));
-        Eigen::VectorXd vp = v;
-        vp(k) += e;
-        gradient(vp, colP);
-        vp(k) = v(k) - e;
-        gradient(vp, colM);
-        const Eigen::VectorXd col = (colP - colM) / (2 * e);
-        block.col(k).head(q) += 0.5 * col;
-        block.row(k).head(q) += 0.5 * col.transpose();
+        const double e = 1e-6 * std::max(1.0, std::abs(w.v(k)));
+        w.vp = w.v;
+        w.vp(k) += e;
+        gradient(w.colP);
+        w.vp(k) = w.v(k) - e;
+        gradient(w.colM);
+        // Column k and row k each get half: the block stays symmetric.
+        for (int i = 0; i < q; ++i) {
+            const double d = 0.25 * (w.colP(i) - w.colM(i)) / e;
+            block(i, k) += d;
+            block(k, i) += d;
+        }
     }
 }
 
@@ -239,7 +249,9 @@ void DmsNlp<N, M>::evaluateHessian(const int nele_hes, MapVecXs& hes, const doub
             column(w.colM);
             H.col(k) = (w.colP - w.colM) / (2 * e);
         }
-        H = (0.5 * (H + H.transpose())).eval();
+        for (int a = 0; a < p; ++a)  // symmetric part, in place
+            for (int c = 0; c < a; ++c)
+                H(a, c) = H(c, a) = 0.5 * (H(a, c) + H(c, a));
     };
     pool_->run(N_, task);
     blockH_.back().setZero();
@@ -285,10 +297,17 @@ void DmsNlp<N, M>::evaluateHessian(const int nele_hes, MapVecXs& hes, const doub
 
 template <int N, int M>
 void DmsNlp<N, M>::updateVariableBounds() {
+    Eigen::VectorXd lb, ub;
+    computeVariableBounds(h_, lb, ub);
+    optVariables_->setBounds(lb, ub);
+}
+
+template <int N, int M>
+void DmsNlp<N, M>::computeVariableBounds(double h, Eigen::VectorXd& lb, Eigen::VectorXd& ub) {
     const double inf = std::numeric_limits<double>::infinity();
     const Eigen::Index size = static_cast<Eigen::Index>(optVariables_->size());
-    Eigen::VectorXd lb = Eigen::VectorXd::Constant(size, -inf);
-    Eigen::VectorXd ub = Eigen::VectorXd::Constant(size, inf);
+    lb = Eigen::VectorXd::Constant(size, -inf);
+    ub = Eigen::VectorXd::Constant(size, inf);
     // Box rows select one entry with coefficient 1: g = x_j + offset, so the bound on x_j is
     // [lb - offset, ub - offset], the offset read at zero. Rows on one entry intersect.
     auto box = [&](const std::shared_ptr<ContainerT>& shared, bool input, bool terminal, int node,
@@ -305,7 +324,7 @@ void DmsNlp<N, M>::updateVariableBounds() {
         else
             c->sparsityPatternStateIntermediate(rows, cols);
         xTmp_.setZero();
-        c->setCurrentStateAndControl(xTmp_, uZero_, node * h_);
+        c->setCurrentStateAndControl(xTmp_, uZero_, node * h);
         const Eigen::VectorXd& g = terminal ? c->evaluateTerminal() : c->evaluateIntermediate();
         const Eigen::VectorXd& lo =
             terminal ? c->getLowerBoundsTerminal() : c->getLowerBoundsIntermediate();
@@ -328,7 +347,6 @@ void DmsNlp<N, M>::updateVariableBounds() {
                << j / (n_ + m_) << "): lower bound " << lb(j) << " > upper bound " << ub(j);
             throw ct::Error(os.str());
         }
-    optVariables_->setBounds(lb, ub);
 }
 
 template <int N, int M>
@@ -559,9 +577,12 @@ void DmsNlp<N, M>::changeTimeHorizon(double tf) {
     if (!(tf > 0.0) || !std::isfinite(tf))
         throw ct::Error("DmsSolver::changeTimeHorizon: tf must be finite and > 0, got " +
                         std::to_string(tf));
+    // Everything for the new horizon first; committed only when all of it succeeded.
+    Eigen::VectorXd lb, ub;
+    computeVariableBounds(tf / N_, lb, ub);
     problem_.setTimeHorizon(tf);
     h_ = tf / N_;
-    updateVariableBounds();
+    optVariables_->setBounds(lb, ub);
     updateProblem();
 }
 

@@ -55,7 +55,9 @@ public:
      * [, u_{s+1}]) from central differences of its exact sensitivities (and of the FULL cost's
      * gradient), one pair of sensitivity integrations per local variable; the stage and final
      * costs' own second derivatives at the nodes (SIMPLE); central differences of the general
-     * constraints' Jacobians at the nodes. Accurate to about 1e-8 relative, not exact.
+     * constraints' Jacobians at the nodes. With fixed steps accurate to about 1e-8 relative;
+     * with RK5 a perturbation may change the accepted steps, which adds noise of the order of the
+     * tolerances over the perturbation (1e-5). Not exact.
      */
     void evaluateHessian(const int nele_hes, MapVecXs& hes, const double obj_fac,
                          MapConstVecXs& lambda) override;
@@ -102,6 +104,8 @@ private:
     void addConstraintHessian(int node, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                               Eigen::MatrixXd& block);
     void updateVariableBounds();
+    //! The variables' bounds from the box constraints at the node times of shot length h.
+    void computeVariableBounds(double h, Eigen::VectorXd& lb, Eigen::VectorXd& ub);
     //! Applies a change to every thread's shot integrator; the cached shots are stale then.
     template <typename F>
     void forEachWorker(F&& change) {
@@ -144,6 +148,10 @@ private:
         Eigen::VectorXd v, vp, colP, colM;
     };
     std::vector<HessianWork> hessianWork_;
+    struct ConstraintHessianWork {
+        Eigen::VectorXd v, vp, colP, colM;
+    };
+    ConstraintHessianWork constraintWork_;
     Eigen::VectorXi gxRows_, gxCols_, guRows_, guCols_, gtRows_, gtCols_;
     StateVectorT x0_, xTmp_;
     ControlVectorT uTmp_, uZero_;

@@ -21,9 +21,12 @@ DmsSolver<N, M>::~DmsSolver() = default;
 
 template <int N, int M>
 void DmsSolver<N, M>::build() {
-    nlp_ = std::make_shared<NlpT>(problem_, settings_);
-    nlp_->setCostTimeOffset(costTimeOffset_);
-    nlpSolver_ = NlpSolver::create(nlp_, settings_.solverSettings_);
+    // Into locals first: a failure (Ipopt's initialisation, bad settings) keeps the old pair.
+    auto nlp = std::make_shared<NlpT>(problem_, settings_);
+    nlp->setCostTimeOffset(costTimeOffset_);
+    auto solver = NlpSolver::create(nlp, settings_.solverSettings_);
+    nlp_ = std::move(nlp);
+    nlpSolver_ = std::move(solver);
 }
 
 template <int N, int M>
@@ -36,9 +39,14 @@ void DmsSolver<N, M>::configure(const DmsSettings& settings) {
     ControlArrayT u;
     if (keep)
         nlp_->getNodes(x, u);
-    problem_.setTimeHorizon(s.T_);
+    const DmsSettings previous = settings_;
     settings_ = s;
-    build();
+    try {
+        build();
+    } catch (...) {
+        settings_ = previous;
+        throw;
+    }
     if (keep)
         nlp_->setGuess(x, u);
     else
@@ -100,6 +108,8 @@ void DmsSolver<N, M>::readSolution() {
 
 template <int N, int M>
 const typename DmsSolver<N, M>::PolicyT& DmsSolver<N, M>::getSolution() {
+    if (!haveGuess_ || x_.empty() || u_.empty())
+        throw ct::Error("DmsSolver::getSolution: no solution yet (call setInitialGuess and solve)");
     const int shots = nlp_->numShots();
     const double h = nlp_->shotLength();
     if (settings_.splineType_ == DmsSettings::ZERO_ORDER_HOLD) {
@@ -109,13 +119,16 @@ const typename DmsSolver<N, M>::PolicyT& DmsSolver<N, M>::getSolution() {
         policy_ = PolicyT(x_, u, L, h, 0.0, core::ZOH);
         return policy_;
     }
-    const int r = std::max(1, int(std::lround(h / settings_.dt_sim_)));
-    const int K = shots * r;
+    // Samples every h / r up to T, and one more at T + h / r holding u_N: the policy's linear
+    // interpolation then ramps to u_N on the last sub-interval instead of holding before it.
+    const int r =
+        static_cast<int>(std::min(1000.0, std::max(1.0, std::round(h / settings_.dt_sim_))));
+    const int K = shots * r + 1;
     StateArrayT x(static_cast<size_t>(K + 1));
     ControlArrayT u(static_cast<size_t>(K));
     for (int k = 0; k <= K; ++k) {
         const int s = std::min(k / r, shots - 1);
-        const double w = double(k - s * r) / r;
+        const double w = std::min(1.0, double(k - s * r) / r);
         const size_t i = static_cast<size_t>(s);
         x[static_cast<size_t>(k)] = (1.0 - w) * x_[i] + w * x_[i + 1];
         if (k < K)

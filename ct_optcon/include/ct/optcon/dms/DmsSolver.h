@@ -58,8 +58,9 @@ public:
 
     /**
      * The open-loop solution as a policy (zero gains) starting at t = 0: for ZERO_ORDER_HOLD the
-     * node controls on the shot grid; for PIECEWISE_LINEAR the control line sampled every
-     * dt_sim_ (linear interpolation; the states in between interpolated, they do not enter).
+     * node controls on the shot grid; for PIECEWISE_LINEAR the control line sampled about every
+     * dt_sim_ with linear interpolation and one sample more at T (so that the last sub-interval
+     * ramps to u_N too); the states in between are interpolated (they do not enter).
      */
     const PolicyT& getSolution();
     core::StateTrajectory<STATE_DIM> getStateTrajectory() const;
@@ -85,7 +86,10 @@ public:
     double getStageDt() const { return nlp_->shotLength(); }
     //! Any positive horizon fits N_ shots (0 once a shot would be shorter than 1 microsecond).
     double roundTimeHorizon(double tf) const { return tf >= 1e-6 * getNumStages() ? tf : 0.0; }
-    void setCostTimeOffset(double t0) { nlp_->setCostTimeOffset(t0); }
+    void setCostTimeOffset(double t0) {
+        costTimeOffset_ = t0;
+        nlp_->setCostTimeOffset(t0);
+    }
     double getCostTimeOffset() const { return costTimeOffset_; }
     //! DMS keeps no iterate to shift: always false (the MPC rolls the warm start out).
     bool shiftIterate(int) { return false; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace ct {
@@ -100,6 +101,13 @@ void ShotIntegrator<N, M>::derivative(const Augmented& y, double t, Augmented& k
     // The spline's weights of u_s and u_{s+1} at t.
     const double tau = linearSpline_ ? std::min(1.0, std::max(0.0, (t - tStart_) / h_)) : 0.0;
     const double c0 = 1.0 - tau, c1 = tau;
+    // A non-finite stage state (a trial step that blew up) is not evaluated: the linearizer and
+    // the cost would throw on it, where RK5 should only shorten the step.
+    if (!y.x.allFinite()) {
+        nonFiniteStage_ = true;
+        k.x.setConstant(std::numeric_limits<double>::quiet_NaN());
+        return;
+    }
     if (linearSpline_)
         u_.noalias() = c0 * u0_ + c1 * u1_;
     else
@@ -144,9 +152,14 @@ void ShotIntegrator<N, M>::rungeKuttaStep(double t, double h, bool adaptive, dou
         return;
     }
     // Dormand-Prince: stage 7 is evaluated at the new point (its error estimate needs it).
-    for (int s = 0; s < 7; ++s) {
+    nonFiniteStage_ = false;
+    for (int s = 0; s < 7 && !nonFiniteStage_; ++s) {
         combine(z_, h, kDopriA[s], s, s == 6 ? zNew_ : y_);
         derivative(s == 6 ? zNew_ : y_, t + kDopriC[s] * h, k_[s]);
+    }
+    if (nonFiniteStage_) {
+        *errorNorm = std::numeric_limits<double>::infinity();
+        return;
     }
     double norm = 0.0;
     for (int i = 0; i < n_; ++i) {
@@ -197,7 +210,15 @@ void ShotIntegrator<N, M>::integrate(const Eigen::Ref<const Eigen::VectorXd>& x,
         throw ct::Error(os.str());
     };
     if (settings_.integrationType_ != DmsSettings::RK5) {
-        const int steps = std::max(1, int(std::ceil(h / settings_.dt_sim_ - 1e-9)));
+        const double stepCount = std::max(1.0, std::ceil(h / settings_.dt_sim_ - 1e-9));
+        if (stepCount > double(settings_.maxStepsPerShot_)) {
+            std::ostringstream os;
+            os << "DMS shot of " << h << " s with dt_sim_ = " << settings_.dt_sim_ << " needs "
+               << stepCount
+               << " steps, more than maxStepsPerShot_ = " << settings_.maxStepsPerShot_;
+            throw ct::Error(os.str());
+        }
+        const int steps = int(stepCount);
         const double dt = h / steps;
         for (int i = 0; i < steps; ++i) {
             rungeKuttaStep(t + i * dt, dt, false, nullptr);
@@ -209,8 +230,13 @@ void ShotIntegrator<N, M>::integrate(const Eigen::Ref<const Eigen::VectorXd>& x,
     } else {
         double tc = t, dt = std::min(settings_.dt_sim_, h);
         while (tc < tEnd - 1e-14 * std::max(1.0, std::abs(tEnd))) {
+            // Reach the end exactly instead of leaving a sliver for a last, tiny step.
             dt = std::min(dt, tEnd - tc);
-            if (dt < 1e-12 * h || steps_ >= settings_.maxStepsPerShot_)
+            if (tEnd - (tc + dt) < 1e-3 * dt)
+                dt = tEnd - tc;
+            if (steps_ >= settings_.maxStepsPerShot_)
+                notFinite("RK5 needed more than maxStepsPerShot_ steps");
+            if (dt < 1e-12 * h)
                 notFinite("RK5's step size collapsed (stiff dynamics or tolerances too tight)");
             double err = 0.0;
             rungeKuttaStep(tc, dt, true, &err);

@@ -85,7 +85,7 @@ private:
     // The current shot.
     ControlVectorT u0_, u1_, u_;
     double tStart_ = 0.0, h_ = 0.0, costOffset_ = 0.0;
-    bool withSensitivities_ = false, withCost_ = false;
+    bool withSensitivities_ = false, withCost_ = false, nonFiniteStage_ = false;
     int steps_ = 0;
 
     Augmented z_, y_, zNew_;

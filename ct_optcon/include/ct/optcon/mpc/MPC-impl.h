@@ -116,12 +116,13 @@ void MPC<SOLVER>::prepareIteration(double t) {
     }
     const bool sameStages =
         std::abs(horizon - solver_->getTimeHorizon()) <= 1e-9 * std::max(1.0, horizon);
-    if (!sameStages)
-        solver_->changeTimeHorizon(horizon);
-    K_ = solver_->getNumStages();
-    const double dt = solver_->getStageDt();
     const bool warm = haveSolution_ && !mpcSettings_.coldStart_;
     try {
+        // Inside the try: a new horizon can fail too (DMS recomputes its bounds for it).
+        if (!sameStages)
+            solver_->changeTimeHorizon(horizon);
+        K_ = solver_->getNumStages();
+        const double dt = solver_->getStageDt();
         solver_->setCostTimeOffset(tStart - t0_);
         // The default handler's shift of the solver's own last solution by whole stages is the
         // solver's iterate moved in place: no rollout of the overlap.

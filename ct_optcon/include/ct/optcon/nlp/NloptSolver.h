@@ -21,7 +21,8 @@ public:
 
     void configure(const NlpSolverSettings& settings) override;
     bool solve() override;
-    //! NLopt keeps no multipliers: the next solve starts from the last point.
+    //! NLopt keeps no multipliers: the next solve starts from the last point, with at most
+    //! maxIterations (>= 1) evaluations; later solves use the settings again.
     void prepareWarmStart(size_t maxIterations) override;
 
     //! True when ct was built with NLopt (CT_WITH_NLOPT).
@@ -34,6 +35,7 @@ public:
 private:
     std::unique_ptr<Impl> impl_;
     bool warmStart_ = false;
+    int warmMaxEvaluations_ = 0;
 };
 
 }  // namespace optcon
