@@ -1,6 +1,6 @@
-// DMS with Ipopt and NLopt: against GNMS on the same discrete problem (the oscillator of the
-// original's DMS test and the pendulum swing-up), both splines and cost evaluators, a torque
-// bound, and bad input.
+// DMS with Ipopt and NLopt: against GNMS on the same discrete problem (a damped oscillator as in
+// the original's DMS test, with our own weights and target, and the pendulum swing-up), both
+// splines and cost evaluators, a torque bound, and bad input.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,8 +1,8 @@
 #pragma once
 
-// DMS test problems: the damped oscillator of the original's DMS test setting and the pendulum
-// swing-up of the GNMS tests, with the settings that make DMS and GNMS solve the same discrete
-// problem (zero-order hold, nodes' cost, RK4 with the same steps).
+// DMS test problems: a damped oscillator as in the original's DMS test (our own weights and
+// target) and the pendulum swing-up of the GNMS tests, with the settings that make DMS and GNMS
+// solve the same discrete problem (zero-order hold, nodes' cost, RK4 with the same steps).
 
 #include <ct/optcon/optcon.h>
 
