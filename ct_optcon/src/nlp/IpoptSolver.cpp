@@ -262,7 +262,6 @@ struct IpoptSolver::Impl {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
     Ipopt::SmartPtr<NlpAdapter> adapter;
     Ipopt::SmartPtr<CaptureJournal> journal;
-    int maxIterations = 0;
 };
 
 IpoptSolver::IpoptSolver(std::shared_ptr<Nlp> nlp, const NlpSolverSettings& settings)
@@ -322,7 +321,6 @@ void IpoptSolver::configure(const NlpSolverSettings& settings) {
         throw ct::Error("IpoptSolver: Ipopt failed to initialise (" + messageOf(init) + ")");
     impl_->adapter->exactHessian = s.hessian_approximation_ == "exact";
     impl_->adapter->warmStart = false;
-    impl_->maxIterations = s.max_iter_;
     isInitialized_ = true;
 }
 
