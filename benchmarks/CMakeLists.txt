@@ -17,8 +17,7 @@ ct_add_benchmark(bench_riccati_ipm optcon/RiccatiIPMBenchmark.cpp LIBS ct::optco
 if(NOT TARGET ct_optcon_test_support)
   add_library(ct_optcon_test_support STATIC
     ${PROJECT_SOURCE_DIR}/tests/optcon/nloc/SolverInstantiations.cpp
-    ${PROJECT_SOURCE_DIR}/tests/optcon/dms/DmsInstantiations.cpp
-    ${PROJECT_SOURCE_DIR}/tests/optcon/nloc/SolverInstantiationsQuadrotor.cpp)
+    ${PROJECT_SOURCE_DIR}/tests/optcon/dms/DmsInstantiations.cpp)
   target_link_libraries(ct_optcon_test_support PUBLIC ct::optcon)
 endif()
 ct_add_benchmark(bench_nlocp optcon/NLOptConBenchmark.cpp LIBS ct_optcon_test_support)

@@ -3,6 +3,7 @@ find_package(LAPACK REQUIRED)
 ct_add_module(optcon
   src/Instantiations.cpp
   src/common/ConfigFile.cpp
+  src/common/MatrixChecks.cpp
   src/constraint/Instantiations.cpp
   src/lq/RiccatiIPMSettings.cpp
   src/lq/SmallMatrixKernels.cpp

@@ -20,6 +20,7 @@
 #include <ct/models/HyQClosedLoop.h>
 #include <ct/optcon/mpc/MPC.h>
 
+#include "../../tests/optcon/nloc/QuadrotorProblem.h"
 #include "../../tests/optcon/nloc/TestProblems.h"
 
 using namespace ct::optcon;
@@ -33,14 +34,15 @@ void BM_QuadrotorMpcCycle(benchmark::State& state) {
     s.max_iterations = 1;
     s.nThreads = threads;
     s.pipelineBackwardPass = state.range(1) != 0;
-    MPC<NLOptConSolver<12, 4>> mpc(ct_test::quadrotorProblem(K * dt, "ct_bench_mpc_quadrotor"), s);
+    MPC<NLOptConSolver<12, 4>> mpc(
+        ct_test::quadrotorProblem<12, 4>(K * dt, "ct_bench_mpc_quadrotor"), s);
     if (state.range(2) != 0) {
         auto riccati = std::make_shared<GNRiccatiSolver<12, 4>>();
         riccati->setMatrixProducts(RiccatiProducts::Eigen);
         mpc.getSolver().setLQSolver(riccati);
     }
-    mpc.setInitialGuess(ct_test::hoverGuess(K, dt));
-    ct_test::QuadrotorSystem<double> plant;
+    mpc.setInitialGuess(ct_test::hoverGuess<12, 4>(K, dt));
+    ct_test::QuadrotorSystem<double, 12, 4> plant;
     Eigen::Matrix<double, 12, 1> x = Eigen::Matrix<double, 12, 1>::Zero();
     ct::core::StateFeedbackController<12, 4> policy;
     double t = 0.0, tPolicy = 0.0, rollout = 0, lin = 0, lq = 0, search = 0;

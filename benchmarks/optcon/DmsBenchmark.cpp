@@ -12,6 +12,7 @@
 #include <ct/core/systems/DynamicSizeSystem.h>
 
 #include "../../tests/optcon/dms/DmsTestProblems.h"
+#include "../../tests/optcon/nloc/QuadrotorProblem.h"
 
 using namespace ct::optcon;
 constexpr int Dyn = Eigen::Dynamic;
@@ -102,7 +103,7 @@ void BM_Pendulum(benchmark::State& state) {
 //! The quadrotor problem of the GNMS benchmarks as a dynamic-size problem (DmsSolver<Dyn, Dyn>
 //! and NLOptConSolver<Dyn, Dyn> are compiled in libct_optcon).
 ContinuousOptConProblem<Dyn, Dyn> quadrotorProblem(double T) {
-    auto fixed = ct_test::quadrotorProblem(T, "ct_bench_dms_quadrotor");
+    auto fixed = ct_test::quadrotorProblem<12, 4>(T, "ct_bench_dms_quadrotor");
     const ct_test::QuadrotorWeights w;
     auto cost = std::make_shared<CostFunctionAnalytical<Dyn, Dyn>>(12, 4);
     const Eigen::MatrixXd Q = w.q.asDiagonal(), Qf = w.qf.asDiagonal(), R = w.r.asDiagonal();

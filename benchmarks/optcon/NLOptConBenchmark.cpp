@@ -2,6 +2,7 @@
 // linearisation), at 1 and 2 threads, split into rollout, linearisation, LQ solve and line search.
 #include <benchmark/benchmark.h>
 
+#include "../../tests/optcon/nloc/QuadrotorProblem.h"
 #include "../../tests/optcon/nloc/TestProblems.h"
 
 using namespace ct::optcon;
@@ -22,8 +23,8 @@ void BM_Iteration(benchmark::State& state) {
     s.printSummary = false;
     // A full step every iteration, so that each one does the same work.
     s.lineSearchSettings.type = LineSearchSettings::TYPE::NONE;
-    NLOptConSolver<12, 4> solver(ct_test::quadrotorProblem(K * dt, "ct_bench_quadrotor"), s);
-    solver.setInitialGuess(ct_test::hoverGuess(K, dt));
+    NLOptConSolver<12, 4> solver(ct_test::quadrotorProblem<12, 4>(K * dt, "ct_bench_quadrotor"), s);
+    solver.setInitialGuess(ct_test::hoverGuess<12, 4>(K, dt));
     double rollout = 0, lin = 0, lq = 0, search = 0;
     for (auto _ : state) {
         solver.runIteration();

@@ -22,12 +22,18 @@ set(CORE_TESTS
   linearization/LinearizersTest
   sensitivity/SensitivityApproximationTest
   sensitivity/SensitivityIntegratorTest)
+ct_add_test_pch(core_test_pch HEADERS <gtest/gtest.h> <ct/core/core.h> LIBS ct::core)
 foreach(test ${CORE_TESTS})
   get_filename_component(name ${test} NAME)
-  ct_add_test(core_${name} ${test}.cpp LIBS ct::core)
+  set(pch PCH core_test_pch)
+  if(name STREQUAL "SensitivityApproximationTest")
+    set(pch "")  # includes the Eigen malloc counter first
+  endif()
+  ct_add_test(core_${name} ${test}.cpp LIBS ct::core ${pch})
 endforeach()
 
-ct_add_test(core_ControlSimulatorTest simulation/ControlSimulatorTest.cpp LABELS tsan LIBS ct::core)
+ct_add_test(core_ControlSimulatorTest simulation/ControlSimulatorTest.cpp LABELS tsan LIBS ct::core
+  PCH core_test_pch)
 
 # Ahead-of-time derivative code, generated while building (ct_generate_code).
 add_executable(ct_test_aot_generator derivatives/aot/Generator.cpp)

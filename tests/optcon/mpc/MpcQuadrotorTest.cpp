@@ -5,6 +5,7 @@
 
 #include <ct/optcon/mpc/MPC.h>
 
+#include "../nloc/QuadrotorProblem.h"
 #include "../nloc/TestProblems.h"
 
 using namespace ct::optcon;
@@ -14,13 +15,13 @@ TEST(MPC, FliesTheQuadrotorToItsTargetThroughAPush) {
     auto problem = ct_test::quadrotorProblem(horizon, "ct_test_mpc_quadrotor");
     NLOptConSettings settings = ct_test::tightSettings(NLOptConSettings::GNMS, 1, dt);
     settings.max_iterations = 1;
-    MPC<NLOptConSolver<12, 4>> mpc(problem, settings);
+    MPC<NLOptConSolver<ct_test::kDyn, ct_test::kDyn>> mpc(problem, settings);
     mpc.setInitialGuess(ct_test::hoverGuess(int(horizon / dt), dt));
 
     ct_test::QuadrotorSystem<double> plant;
-    Eigen::Matrix<double, 12, 1> x = Eigen::Matrix<double, 12, 1>::Zero();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(12);
     const Eigen::Vector3d target(1.0, 0.5, 0.3);
-    ct::core::StateFeedbackController<12, 4> policy;
+    ct::core::StateFeedbackController<ct_test::kDyn, ct_test::kDyn> policy;
     double tPolicy = 0.0, errorBeforePush = 0.0;
     const int substeps = 10;
     for (int cycle = 0; cycle < 250; ++cycle) {
@@ -34,15 +35,15 @@ TEST(MPC, FliesTheQuadrotorToItsTargetThroughAPush) {
         // The plant, on a finer RK4 step, under the policy with its feedback.
         const double h = dt / substeps;
         for (int i = 0; i < substeps; ++i) {
-            Eigen::Vector4d u;
+            Eigen::VectorXd u;
             policy.computeControl(x, t + i * h - tPolicy, u);
-            auto f = [&](const Eigen::Matrix<double, 12, 1>& y) {
-                Eigen::Matrix<double, 12, 1> d;
+            auto f = [&](const Eigen::VectorXd& y) {
+                Eigen::VectorXd d(12);
                 plant.computeControlledDynamics(y, 0.0, u, d);
                 return d;
             };
-            const Eigen::Matrix<double, 12, 1> k1 = f(x), k2 = f(x + h / 2 * k1),
-                                               k3 = f(x + h / 2 * k2), k4 = f(x + h * k3);
+            const Eigen::VectorXd k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2),
+                                  k4 = f(x + h * k3);
             x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
         }
     }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "FullSpaceNewton.h"
+#include "QuadrotorProblem.h"
 #include "TestProblems.h"
 
 using namespace ct::optcon;
@@ -28,13 +29,13 @@ TEST(NLOptConSolverQuadrotor, AllVariantsReachTheSameOptimum) {
     const double optimum = newton.cost(wStar);
 
     std::vector<double> costs;
-    std::vector<ct::core::ControlVectorArray<4>> controls;
+    std::vector<ct::core::ControlVectorArray<ct_test::kDyn>> controls;
     for (const auto& variant :
          {std::make_pair(NLOptConSettings::ILQR, 1), std::make_pair(NLOptConSettings::GNMS, 1),
           std::make_pair(NLOptConSettings::GNMS, 10)}) {
         auto settings = ct_test::tightSettings(variant.first, variant.second, dt);
         settings.nThreads = 2;
-        NLOptConSolver<12, 4> solver(problem, settings);
+        NLOptConSolver<ct_test::kDyn, ct_test::kDyn> solver(problem, settings);
         solver.setInitialGuess(ct_test::hoverGuess(K, dt));
         EXPECT_TRUE(solver.solve()) << toString(solver.getStatus()) << "\n" << solver.summary();
         std::cout << solver.summary();

@@ -2,14 +2,10 @@
 
 // Nonlinear test problems for the Gauss-Newton shooting solvers.
 
-#include <ct/core/linearization/ADCodegenLinearizer.h>
 #include <ct/optcon/optcon.h>
-
-#include "../../core/derivatives/ReferenceFunctions.h"
 
 // Compiled once in SolverInstantiations*.cpp (the ct_optcon_test_pendulum and _support libraries).
 extern template class ct::optcon::NLOptConSolver<2, 1>;
-extern template class ct::optcon::NLOptConSolver<12, 4>;
 extern template class ct::optcon::DmsSolver<2, 1>;
 
 namespace ct_test {
@@ -68,70 +64,6 @@ private:
     typename Base::StateMatrixT A_;
     typename Base::StateControlMatrixT B_;
 };
-
-//! The 12-state quadrotor of ReferenceFunctions.h as a system: x = [p, euler, v, omega],
-//! u = [thrust, moments]; templated on the scalar for the AD and codegen linearizers.
-template <typename SCALAR = double>
-class QuadrotorSystem : public ct::core::ControlledSystem<12, 4, SCALAR> {
-public:
-    using Base = ct::core::ControlledSystem<12, 4, SCALAR>;
-    QuadrotorSystem* clone() const override { return new QuadrotorSystem(*this); }
-    void computeControlledDynamics(const typename Base::StateVectorT& x, const SCALAR&,
-                                   const typename Base::ControlVectorT& u,
-                                   typename Base::StateVectorT& dx) override {
-        Eigen::Matrix<SCALAR, 16, 1> z;
-        for (int i = 0; i < 12; ++i)
-            z(i) = x(i);
-        for (int i = 0; i < 4; ++i)
-            z(12 + i) = u(i);
-        Quadrotor{}(z, dx);
-    }
-};
-
-//! The quadrotor problem's weights (diagonals) and targets: hover thrust at p = (1, 0.5, 0.3).
-struct QuadrotorWeights {
-    Eigen::Matrix<double, 12, 1> q, qf, xTarget;
-    Eigen::Vector4d r, uTarget;
-    QuadrotorWeights() {
-        Eigen::Matrix<double, 12, 1> qd;
-        qd << 10, 10, 10, 1, 1, 1, 1, 1, 1, 0.1, 0.1, 0.1;
-        q = 0.1 * qd;
-        qf = 10.0 * qd;
-        r << 0.1, 10, 10, 10;
-        xTarget.setZero();
-        xTarget.head<3>() << 1.0, 0.5, 0.3;
-        uTarget << 9.81, 0, 0, 0;
-    }
-};
-
-//! Point-to-point flight of the quadrotor to p = (1, 0.5, 0.3) around hover thrust (9.81).
-inline ct::optcon::ContinuousOptConProblem<12, 4> quadrotorProblem(double tf,
-                                                                   const std::string& jitName) {
-    using namespace ct::optcon;
-    auto linearizer = std::make_shared<ct::core::ADCodegenLinearizer<12, 4>>(
-        std::make_shared<QuadrotorSystem<ct::core::ADCGScalar>>());
-    linearizer->compileJIT(jitName);
-    const QuadrotorWeights w;
-    const Eigen::Matrix<double, 12, 12> Q = w.q.asDiagonal();
-    const Eigen::Matrix<double, 12, 12> Qf = w.qf.asDiagonal();
-    const Eigen::Matrix4d R = w.r.asDiagonal();
-    const Eigen::Matrix<double, 12, 1> xT = w.xTarget;
-    const Eigen::Vector4d uHover = w.uTarget;
-    auto cost = std::make_shared<CostFunctionAnalytical<12, 4>>();
-    cost->addIntermediateTerm(std::make_shared<TermQuadratic<12, 4>>(Q, R, xT, uHover));
-    cost->addFinalTerm(
-        std::make_shared<TermQuadratic<12, 4>>(Qf, Eigen::Matrix4d::Zero(), xT, uHover));
-    return ContinuousOptConProblem<12, 4>(tf, Eigen::Matrix<double, 12, 1>::Zero(),
-                                          std::make_shared<QuadrotorSystem<>>(), cost, linearizer);
-}
-
-//! Hover as the initial guess: zero states, hover thrust, no feedback.
-inline ct::core::StateFeedbackController<12, 4> hoverGuess(int K, double dt) {
-    ct::core::StateVectorArray<12> x(K + 1, Eigen::Matrix<double, 12, 1>::Zero());
-    ct::core::ControlVectorArray<4> u(K, Eigen::Vector4d(9.81, 0, 0, 0));
-    ct::core::FeedbackArray<12, 4> L(K, Eigen::Matrix<double, 4, 12>::Zero());
-    return ct::core::StateFeedbackController<12, 4>(x, u, L, dt);
-}
 
 //! Swing-up cost: stage (x - x_T)'Q(x - x_T) + u'Ru, final (x - x_T)'Q_f(x - x_T), x_T upright.
 template <int N = 2, int M = 1>

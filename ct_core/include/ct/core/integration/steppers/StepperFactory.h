@@ -14,7 +14,9 @@
 // of not-yet-written storage, which are harmless (the buffers are written before being read).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#ifndef __clang__  // clang has no -Wmaybe-uninitialized
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 namespace ct {
 namespace core {

@@ -1,4 +1,0 @@
-// The quadrotor's solver size, compiled once (see SolverInstantiations.cpp).
-#include "TestProblems.h"
-
-template class ct::optcon::NLOptConSolver<12, 4>;
