@@ -1,5 +1,6 @@
 ct_add_module(core
   src/Instantiations.cpp
+  src/ReadFile.cpp
   src/TrajectoryCsvWriter.cpp
   src/codegen/ExpressionGraph.cpp
   src/codegen/ADCGScalar.cpp

@@ -295,7 +295,7 @@ optcon::NLOptConSettings HyQNmpc::solverSettings() const {
 
 optcon::mpc_settings HyQNmpc::mpcSettings() const {
     optcon::mpc_settings s;
-    s.mpc_mode_ = optcon::CONSTANT_RECEDING_HORIZON;
+    s.mpc_mode = optcon::CONSTANT_RECEDING_HORIZON;
     s.useExternalTiming_ = true;
     s.maxIterationsPerCycle_ = 1;
     s.deadlineUs_ = 1e6 * settings_.dt;

@@ -2,18 +2,34 @@
 // body; every link stays a frame. Errors name the link or joint at fault.
 #include <console_bridge/console.h>
 
+#include <ct/core/common/ReadFile.h>
 #include <ct/rbd/algorithm/Crba.h>
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <cctype>
 #include <cmath>
-#include <fstream>
+#include <mutex>
 #include <sstream>
+#include <vector>
 
 namespace ct {
 namespace rbd {
 namespace detail {
 namespace {
+
+// Bounds that keep hostile input to a clear error: the dense mass matrix of a model with n
+// joints takes 8 n^2 bytes, and urdfdom holds the whole document in memory.
+constexpr std::size_t kMaxUrdfBytes = 32u << 20;
+constexpr int kMaxUrdfLinks = 10000;
+constexpr int kMaxUrdfJoints = 1000;
+
+// console_bridge's output handler is one per process: parses in two threads at once would each
+// restore the other's handler.
+std::mutex& consoleBridgeMutex() {
+    static std::mutex m;
+    return m;
+}
 
 // Collects urdfdom's messages so that a parse error can quote them instead of printing them.
 class CollectingHandler : public console_bridge::OutputHandler {
@@ -75,64 +91,96 @@ public:
     Builder(RigidBodyModel<double>& model, const std::string& source)
         : model_(model), source_(source) {}
 
-    // Adds the links below `link`, which sits on body `body` at transform `fromBody` (body ->
-    // link).
-    void addChildren(const urdf::Link& link, int body, const SpatialTransform<double>& fromBody) {
-        for (const auto& joint : link.child_joints) {
-            const auto child = findChild(link, joint->child_link_name);
-            const SpatialTransform<double> placement =
-                transformOf(joint->parent_to_joint_origin_transform) * fromBody;
-            const SpatialInertia<double> inertia = inertiaOf(*child, source_);
-            switch (joint->type) {
-                case urdf::Joint::FIXED: {
-                    model_.addFrame(child->name, body, placement);
-                    model_.addInertia(body,
-                                      inertia.inFrame(placement.inverse().pose().linear(),
-                                                      placement.inverse().pose().translation()));
-                    addChildren(*child, body, placement);
-                    break;
-                }
-                case urdf::Joint::REVOLUTE:
-                case urdf::Joint::CONTINUOUS:
-                case urdf::Joint::PRISMATIC: {
-                    const Vector3<double> axis(joint->axis.x, joint->axis.y, joint->axis.z);
-                    if (!axis.allFinite() || !(axis.norm() > 1e-12))
-                        throw ct::Error(source_ + ": joint '" + joint->name + "' has a zero axis");
-                    JointLimits<double> limits;
-                    if (joint->limits) {
-                        if (joint->type != urdf::Joint::CONTINUOUS) {
-                            limits.lower = joint->limits->lower;
-                            limits.upper = joint->limits->upper;
-                        }
-                        if (joint->limits->velocity > 0)
-                            limits.velocity = joint->limits->velocity;
-                        if (joint->limits->effort > 0)
-                            limits.effort = joint->limits->effort;
-                    }
-                    if (limits.lower > limits.upper) {
-                        std::ostringstream os;
-                        os << source_ << ": joint '" << joint->name << "' has lower limit "
-                           << limits.lower << " above its upper limit " << limits.upper;
-                        throw ct::Error(os.str());
-                    }
-                    const JointType type = joint->type == urdf::Joint::PRISMATIC
-                                               ? JointType::Prismatic
-                                               : JointType::Revolute;
-                    const int newBody = model_.addBody(body, joint->name, type, axis.normalized(),
-                                                       placement, child->name, inertia, limits);
-                    addChildren(*child, newBody, SpatialTransform<double>());
-                    break;
-                }
-                default:
-                    throw ct::Error(source_ + ": joint '" + joint->name + "' has type " +
-                                    typeName(joint->type) +
-                                    "; ct_rbd supports revolute, continuous, prismatic and fixed "
-                                    "joints (a floating base is chosen with BaseType::Floating)");
+    // Adds the links below `root` (body 0) depth-first, children in the order urdfdom lists
+    // them: the body numbering of a recursive walk, with an explicit stack so that a long chain
+    // cannot overflow the call stack.
+    void addTree(const urdf::Link& root) {
+        struct Pending {
+            const urdf::Link* link;
+            int body;
+            SpatialTransform<double> fromBody;  // body -> link
+            std::size_t next;                   // the next child joint to visit
+        };
+        std::vector<Pending> stack{{&root, 0, SpatialTransform<double>(), 0}};
+        visited_ = 1;
+        while (!stack.empty()) {
+            Pending& top = stack.back();
+            if (top.next == top.link->child_joints.size()) {
+                stack.pop_back();
+                continue;
             }
+            const urdf::Joint& joint = *top.link->child_joints[top.next++];
+            const auto child = findChild(*top.link, joint.child_link_name);
+            ++visited_;
+            const SpatialTransform<double> placement =
+                transformOf(joint.parent_to_joint_origin_transform) * top.fromBody;
+            const int body = top.body;
+            const int childBody = addJoint(joint, *child, body, placement);
+            // `top` may dangle after the push.
+            if (childBody == body)
+                stack.push_back({child.get(), body, placement, 0});
+            else
+                stack.push_back({child.get(), childBody, SpatialTransform<double>(), 0});
+        }
+    }
+    int visitedLinks() const { return visited_; }
+
+private:
+    // Adds `child` on `joint` below `body`; returns the body that carries the child (`body` for a
+    // fixed joint, the new body otherwise).
+    int addJoint(const urdf::Joint& joint, const urdf::Link& child, int body,
+                 const SpatialTransform<double>& placement) {
+        const SpatialInertia<double> inertia = inertiaOf(child, source_);
+        if (joint.mimic)
+            throw ct::Error(source_ + ": joint '" + joint.name + "' mimics joint '" +
+                            joint.mimic->joint_name +
+                            "'; ct_rbd does not model <mimic> joints (remove the tag to make it "
+                            "an independent joint, or make the joint fixed)");
+        switch (joint.type) {
+            case urdf::Joint::FIXED:
+                model_.addFrame(child.name, body, placement);
+                model_.addInertia(body, inertia.inFrame(placement.inverse().pose().linear(),
+                                                        placement.inverse().pose().translation()));
+                return body;
+            case urdf::Joint::REVOLUTE:
+            case urdf::Joint::CONTINUOUS:
+            case urdf::Joint::PRISMATIC: {
+                const Vector3<double> axis(joint.axis.x, joint.axis.y, joint.axis.z);
+                if (!axis.allFinite() || !(axis.norm() > 1e-12))
+                    throw ct::Error(source_ + ": joint '" + joint.name + "' has a zero axis");
+                JointLimits<double> limits;
+                if (joint.limits) {
+                    if (joint.type != urdf::Joint::CONTINUOUS) {
+                        limits.lower = joint.limits->lower;
+                        limits.upper = joint.limits->upper;
+                    }
+                    if (joint.limits->velocity > 0)
+                        limits.velocity = joint.limits->velocity;
+                    if (joint.limits->effort > 0)
+                        limits.effort = joint.limits->effort;
+                }
+                if (limits.lower > limits.upper) {
+                    std::ostringstream os;
+                    os << source_ << ": joint '" << joint.name << "' has lower limit "
+                       << limits.lower << " above its upper limit " << limits.upper;
+                    throw ct::Error(os.str());
+                }
+                if (model_.nJoints() >= kMaxUrdfJoints)
+                    throw ct::Error(source_ + " has more than " + std::to_string(kMaxUrdfJoints) +
+                                    " moving joints, more than ct_rbd reads");
+                const JointType type = joint.type == urdf::Joint::PRISMATIC ? JointType::Prismatic
+                                                                            : JointType::Revolute;
+                return model_.addBody(body, joint.name, type, axis.normalized(), placement,
+                                      child.name, inertia, limits);
+            }
+            default:
+                throw ct::Error(source_ + ": joint '" + joint.name + "' has type " +
+                                typeName(joint.type) +
+                                "; ct_rbd supports revolute, continuous, prismatic and fixed "
+                                "joints (a floating base is chosen with BaseType::Floating)");
         }
     }
 
-private:
     static std::string typeName(int type) {
         switch (type) {
             case urdf::Joint::FLOATING:
@@ -152,7 +200,20 @@ private:
 
     RigidBodyModel<double>& model_;
     const std::string& source_;
+    int visited_ = 0;
 };
+
+// Counts `<link` elements, so that a document with a million links is refused before urdfdom
+// builds it (an over-count from a comment only makes the bound a little stricter).
+int countLinkTags(const std::string& xml) {
+    int n = 0;
+    for (std::size_t at = xml.find("<link"); at != std::string::npos;
+         at = xml.find("<link", at + 5))
+        if (at + 5 < xml.size() && (std::isspace(static_cast<unsigned char>(xml[at + 5])) ||
+                                    xml[at + 5] == '>' || xml[at + 5] == '/'))
+            ++n;
+    return n;
+}
 
 // Every joint needs some inertia to move (ABA divides by it): M(q = 0) must be positive definite.
 void checkInertiaReachesEveryJoint(const RigidBodyModel<double>& model, const std::string& source) {
@@ -178,18 +239,19 @@ void checkInertiaReachesEveryJoint(const RigidBodyModel<double>& model, const st
 }  // namespace
 
 std::string readTextFile(const std::string& path, const char* where) {
-    std::ifstream in(path);
-    if (!in)
-        throw ct::Error(std::string(where) + ": cannot open '" + path + "'");
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
+    return core::readRegularFile(path, kMaxUrdfBytes, where);
 }
 
 RigidBodyModel<double> parseUrdf(const std::string& xml, BaseType base, const std::string& source) {
+    if (countLinkTags(xml) > kMaxUrdfLinks)
+        throw ct::Error(source + " has more than " + std::to_string(kMaxUrdfLinks) +
+                        " links, more than ct_rbd reads");
+    if (xml.size() > kMaxUrdfBytes)
+        throw ct::Error(source + " is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MB");
     urdf::ModelInterfaceSharedPtr urdf;
     CollectingHandler handler;
     {
+        std::lock_guard<std::mutex> lock(consoleBridgeMutex());
         HandlerScope scope(&handler);
         urdf = urdf::parseURDF(xml);
     }
@@ -200,7 +262,26 @@ RigidBodyModel<double> parseUrdf(const std::string& xml, BaseType base, const st
     if (!root)
         throw ct::Error(source + " has no root link");
     RigidBodyModel<double> model(base, root->name, inertiaOf(*root, source));
-    Builder(model, source).addChildren(*root, 0, SpatialTransform<double>());
+    Builder builder(model, source);
+    builder.addTree(*root);
+    // urdfdom finds the root as the one link without a parent; links on a cycle of joints all
+    // have parents and would be left out.
+    if (builder.visitedLinks() != static_cast<int>(urdf->links_.size())) {
+        std::vector<urdf::LinkSharedPtr> links;
+        urdf->getLinks(links);
+        std::string missing;
+        int count = 0;
+        for (const auto& link : links) {
+            if (model.hasFrame(link->name))
+                continue;
+            if (++count <= 5)
+                missing += (missing.empty() ? "'" : ", '") + link->name + "'";
+        }
+        throw ct::Error(source + ": link" + (count > 1 ? "s " : " ") + missing +
+                        (count > 5 ? " and " + std::to_string(count - 5) + " more" : "") +
+                        (count > 1 ? " are" : " is") + " not connected to the root link '" +
+                        root->name + "' (a cycle of joints?)");
+    }
     checkInertiaReachesEveryJoint(model, source);
     return model;
 }

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     const std::string outDir = argc > 1 ? argv[1] : ".";
     std::filesystem::create_directories(outDir);
 
-    auto oscillator = std::make_shared<SecondOrderSystem<>>(2.0, 0.05);  // x'' = u - 0.2 x' - 4 x
+    auto oscillator = std::make_shared<SecondOrderSystem>(2.0, 0.05);  // x'' = u - 0.2 x' - 4 x
     // 3 s of simulated time at 10x real time.
     TrackingSimulator sim(1e-3, 0.02, StateVector<2>::Zero(), oscillator, RK4, 10.0);
     sim.simulate(3.0);

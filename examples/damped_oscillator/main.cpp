@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(outDir);
 
     const double w = 10.0, zeta = 0.1, tf = 2.0, dt = 0.01;
-    auto oscillator = std::make_shared<SecondOrderSystem<>>(w, zeta);
+    auto oscillator = std::make_shared<SecondOrderSystem>(w, zeta);
     const StateVector<2> x0(1.0, 0.0);
 
     // Exact solution of x'' + 2 zeta w x' + w^2 x = 0.

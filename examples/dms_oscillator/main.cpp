@@ -37,7 +37,7 @@ Problem oscillator() {
         std::make_shared<optcon::TermQuadratic<Dyn, Dyn>>(Qf, Eigen::MatrixXd::Zero(1, 1), xT, u0));
     Problem problem(kT, Eigen::VectorXd::Zero(2),
                     std::make_shared<core::DynamicSizeSystem<2, 1>>(
-                        std::make_shared<core::SecondOrderSystem<double>>(kW, kZeta)),
+                        std::make_shared<core::SecondOrderSystem>(kW, kZeta)),
                     cost, std::make_shared<core::DynamicSizeLinearizer<2, 1>>(lti));
     auto limit = std::make_shared<optcon::ConstraintContainerAnalytical<Dyn, Dyn>>(2, 1);
     limit->addIntermediateConstraint(

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(outDir);
 
     // x'' + 2 zeta w x' + w^2 x = g u with w = 2 rad/s, zeta = 0.3, g = 4 (so x = u at rest).
-    auto plant = std::make_shared<SecondOrderSystem<>>(2.0, 0.3, 4.0);
+    auto plant = std::make_shared<SecondOrderSystem>(2.0, 0.3, 4.0);
     const double dt = 0.01;
     SystemDiscretizer<2, 1> discrete(plant, dt, RK4, 5);
 

@@ -28,12 +28,12 @@ constexpr double kGustStart = 1.5, kGustEnd = 1.8, kGustAcceleration = 3.0;  // 
 constexpr double kThrustMin = 0.6, kThrustMax = 1.25;
 
 //! The plant: the quadrotor and a gust along y that the controller's model does not have.
-class GustyQuadrotor : public models::Quadrotor<> {
+class GustyQuadrotor : public models::Quadrotor {
 public:
     GustyQuadrotor* clone() const override { return new GustyQuadrotor(*this); }
     void computeControlledDynamics(const StateVectorT& x, const time_t& t, const ControlVectorT& u,
                                    StateVectorT& dx) override {
-        models::Quadrotor<>::computeControlledDynamics(x, t, u, dx);
+        models::Quadrotor::computeControlledDynamics(x, t, u, dx);
         if (t >= kGustStart && t < kGustEnd)
             dx(7) += kGustAcceleration;
     }
@@ -50,7 +50,7 @@ public:
         x_ = x;
         policy_.computeControl(x_, t - t0_, u_);
         u = u_;
-        const double hover = models::Quadrotor<>::hoverThrust();
+        const double hover = models::Quadrotor::hoverThrust();
         const double thrust = std::min(std::max(u(0), kThrustMin * hover), kThrustMax * hover);
         if (thrust != u(0))
             ++*saturated_;
@@ -102,7 +102,7 @@ private:
 
 optcon::ContinuousOptConProblem<Dyn, Dyn> quadrotorProblem(double horizon) {
     auto codegen = std::make_shared<core::ADCodegenLinearizer<12, 4>>(
-        std::make_shared<models::Quadrotor<core::ADCGScalar>>());
+        std::make_shared<models::QuadrotorT<core::ADCGScalar>>());
     codegen->compileJIT("ct_example_quadrotor_nmpc");
     Eigen::VectorXd q(12);
     q << 10, 10, 10, 1, 1, 1, 1, 1, 1, 0.1, 0.1, 0.1;
@@ -110,7 +110,7 @@ optcon::ContinuousOptConProblem<Dyn, Dyn> quadrotorProblem(double horizon) {
     const Eigen::MatrixXd R = Eigen::Vector4d(0.1, 10, 10, 10).asDiagonal();
     Eigen::VectorXd xT = Eigen::VectorXd::Zero(12);
     xT.head<3>() = kTarget;
-    const Eigen::VectorXd uHover = Eigen::Vector4d(models::Quadrotor<>::hoverThrust(), 0, 0, 0);
+    const Eigen::VectorXd uHover = Eigen::Vector4d(models::Quadrotor::hoverThrust(), 0, 0, 0);
     auto cost = std::make_shared<optcon::CostFunctionAnalytical<Dyn, Dyn>>(12, 4);
     using Term = optcon::TermQuadratic<Dyn, Dyn>;
     cost->addIntermediateTerm(std::make_shared<Term>(Q, R, xT, uHover, "tracking"));
@@ -118,10 +118,10 @@ optcon::ContinuousOptConProblem<Dyn, Dyn> quadrotorProblem(double horizon) {
         std::make_shared<Term>(Qf, Eigen::MatrixXd::Zero(4, 4), xT, uHover, "final"));
     optcon::ContinuousOptConProblem<Dyn, Dyn> problem(
         horizon, Eigen::VectorXd::Zero(12),
-        std::make_shared<core::DynamicSizeSystem<12, 4>>(std::make_shared<models::Quadrotor<>>()),
+        std::make_shared<core::DynamicSizeSystem<12, 4>>(std::make_shared<models::Quadrotor>()),
         cost, std::make_shared<core::DynamicSizeLinearizer<12, 4>>(codegen));
     // Thrust limits on the first input only (the sparsity vector selects it).
-    const double hover = models::Quadrotor<>::hoverThrust();
+    const double hover = models::Quadrotor::hoverThrust();
     auto thrust = std::make_shared<optcon::ConstraintContainerAnalytical<Dyn, Dyn>>(12, 4);
     thrust->addIntermediateConstraint(
         std::make_shared<optcon::ControlInputConstraint<Dyn, Dyn>>(
@@ -148,15 +148,15 @@ int main(int argc, char** argv) {
         solver.lineSearchSettings.type = optcon::LineSearchSettings::TYPE::NONE;
         solver.printSummary = false;
         optcon::mpc_settings settings;
-        settings.mpc_mode_ = optcon::CONSTANT_RECEDING_HORIZON;
+        settings.mpc_mode = optcon::CONSTANT_RECEDING_HORIZON;
         settings.useExternalTiming_ = true;  // the simulator's clock
         settings.stateForwardIntegration_ = true;
         settings.fixedDelayUs_ = 1000;  // the policy reaches the plant about 1 ms after the state
         settings.deadlineUs_ = 20000.0;
         Mpc mpc(quadrotorProblem(horizon), solver, settings);
         core::StateVectorArray<Dyn> x(K + 1, Eigen::VectorXd::Zero(12));
-        core::ControlVectorArray<Dyn> u(
-            K, Eigen::Vector4d(models::Quadrotor<>::hoverThrust(), 0, 0, 0));
+        core::ControlVectorArray<Dyn> u(K,
+                                        Eigen::Vector4d(models::Quadrotor::hoverThrust(), 0, 0, 0));
         core::FeedbackArray<Dyn, Dyn> L(K, Eigen::MatrixXd::Zero(4, 12));
         mpc.setInitialGuess(Policy(x, u, L, dt));
 
@@ -185,13 +185,13 @@ int main(int argc, char** argv) {
                   << "distance to the target: " << errorBeforeGust << " m before the gust, "
                   << worstAfterGust << " m at worst after it, " << finalError << " m at the end\n"
                   << "thrust: planned at most " << sim.largestPlannedThrust() << " N (limit "
-                  << kThrustMax * models::Quadrotor<>::hoverThrust() << " N), the plant saturated "
+                  << kThrustMax * models::Quadrotor::hoverThrust() << " N), the plant saturated "
                   << sim.saturatedCalls() << " times\n"
                   << mpc.mpcSummary() << "\nwrote " << outDir << "/quadrotor_nmpc.csv\n";
         const bool ok =
             sim.failures() == 0 && errorBeforeGust < 0.05 && finalError < 0.03 &&
             worstAfterGust > errorBeforeGust &&
-            sim.largestPlannedThrust() <= kThrustMax * models::Quadrotor<>::hoverThrust() + 1e-6;
+            sim.largestPlannedThrust() <= kThrustMax * models::Quadrotor::hoverThrust() + 1e-6;
         return ok ? 0 : 1;
     } catch (const std::exception& e) {
         std::cerr << "example_quadrotor_nmpc: " << e.what() << "\n";

@@ -19,6 +19,7 @@ set(CORE_TESTS
   derivatives/DerivativesCodegenTest
   derivatives/ReferenceFunctionsTest
   derivatives/EnginesAgreeTest
+  derivatives/JitCacheTest
   linearization/LinearizersTest
   sensitivity/SensitivityApproximationTest
   sensitivity/SensitivityIntegratorTest)

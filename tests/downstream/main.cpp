@@ -8,7 +8,7 @@
 int main() {
     using namespace ct::core;
     // Fixed size: an undamped oscillator with w_n = 1 over a quarter period, x(t) = cos(t).
-    auto osc = std::make_shared<SecondOrderSystem<>>(1.0, 0.0);
+    auto osc = std::make_shared<SecondOrderSystem>(1.0, 0.0);
     Integrator<2> integrator(osc, RK4);
     StateVector<2> x(1.0, 0.0);
     integrator.integrate_n_steps(x, 0.0, 1000, M_PI / 2 / 1000);

@@ -66,10 +66,9 @@ TEST(HyQ, SizesNamesMassAndStance) {
 }
 
 TEST(Quadrotor, HoverFreeFallAndRates) {
-    Quadrotor<> quad;
+    Quadrotor quad;
     Eigen::Matrix<double, 12, 1> x = Eigen::Matrix<double, 12, 1>::Zero(), dx;
-    quad.computeControlledDynamics(x, 0.0, Eigen::Vector4d(Quadrotor<>::hoverThrust(), 0, 0, 0),
-                                   dx);
+    quad.computeControlledDynamics(x, 0.0, Eigen::Vector4d(Quadrotor::hoverThrust(), 0, 0, 0), dx);
     EXPECT_LT(dx.norm(), 1e-15);
     quad.computeControlledDynamics(x, 0.0, Eigen::Vector4d::Zero(), dx);
     EXPECT_NEAR(dx(8), -9.81, 1e-15);

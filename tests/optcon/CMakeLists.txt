@@ -1,4 +1,5 @@
 set(OPTCON_TESTS
+  common/ConfigFileTest
   costfunction/CostFunctionTest
   costfunction/CostFunctionLoaderTest
   constraint/ConstraintTest
@@ -50,3 +51,4 @@ ct_add_test(optcon_MultiThreadTest nloc/MultiThreadTest.cpp LABELS tsan LIBS ct_
   PCH optcon_test_pch)
 ct_add_test(optcon_DmsThreadsTest dms/DmsThreadsTest.cpp LABELS tsan LIBS ct_optcon_test_support
   PCH optcon_test_pch)
+ct_add_test(optcon_ParallelForTest nloc/ParallelForTest.cpp LABELS tsan LIBS ct::optcon)

@@ -7,6 +7,7 @@ set(CT_RBD_TEST_URDF_DIR ${CMAKE_CURRENT_SOURCE_DIR}/urdf)
 set(RBD_TESTS
   spatial/SpatialAlgebraTest
   model/UrdfParserTest
+  model/UrdfHostileTest
   algorithm/KdlOracleTest
   algorithm/IdentitiesTest
   algorithm/FloatingBaseTest

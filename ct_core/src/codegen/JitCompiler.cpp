@@ -59,20 +59,86 @@ void makeDirectories(const std::string& dir) {
     }
 }
 
-void checkCacheDir(const std::string& dir) {
-    struct stat st;
-    if (::stat(dir.c_str(), &st) != 0)
-        throw ct::Error("JIT cache: cannot access '" + dir + "': " + std::strerror(errno));
-    if (!S_ISDIR(st.st_mode))
-        throw ct::Error("JIT cache: '" + dir + "' is not a folder");
-    if (st.st_uid != ::geteuid())
-        throw ct::Error("JIT cache: '" + dir +
-                        "' belongs to another user; refusing to load code from it");
-    if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0)
-        throw ct::Error("JIT cache: others can write to '" + dir +
-                        "'; refusing to load code from it (chmod 700 it, or set CT_CACHE_DIR)");
-    if (::access(dir.c_str(), W_OK) != 0)
-        throw ct::Error("JIT cache: '" + dir + "' is not writable: " + std::strerror(errno));
+// The cache folder, opened once without following a symbolic link and checked through that
+// descriptor; every later file operation goes through it (openat, renameat, unlinkat), and paths
+// handed to the compiler and the loader name it as /proc/<pid>/fd/<fd>, so that swapping the
+// folder's path for a link after the check changes nothing.
+class CacheDir {
+public:
+    explicit CacheDir(const std::string& dir) : dir_(dir) {
+        fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd_ < 0) {
+            const int error = errno;
+            struct stat st;
+            if (::lstat(dir.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
+                throw ct::Error("JIT cache: '" + dir +
+                                "' is a symbolic link; refusing to load code through it");
+            if (error == ENOTDIR)
+                throw ct::Error("JIT cache: '" + dir + "' is not a folder");
+            throw ct::Error("JIT cache: cannot access '" + dir + "': " + std::strerror(error));
+        }
+        struct stat st;
+        if (::fstat(fd_, &st) != 0 || !S_ISDIR(st.st_mode)) {
+            close();
+            throw ct::Error("JIT cache: '" + dir + "' is not a folder");
+        }
+        std::string problem;
+        if (st.st_uid != ::geteuid())
+            problem = "' belongs to another user; refusing to load code from it";
+        else if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0)
+            problem = "'; refusing to load code from it (chmod 700 it, or set CT_CACHE_DIR)";
+        else if ((st.st_mode & S_IWUSR) == 0 || ::faccessat(fd_, ".", W_OK, 0) != 0)
+            problem = "' is not writable";
+        if (!problem.empty()) {
+            close();
+            const bool others = problem[1] == ';';
+            throw ct::Error("JIT cache: " + std::string(others ? "others can write to '" : "'") +
+                            dir + problem);
+        }
+    }
+    ~CacheDir() { close(); }
+    CacheDir(const CacheDir&) = delete;
+    CacheDir& operator=(const CacheDir&) = delete;
+
+    int fd() const { return fd_; }
+    const std::string& path() const { return dir_; }
+    //! A path to `name` in this folder that resolves through the checked descriptor.
+    std::string pinned(const std::string& name) const {
+        return "/proc/" + std::to_string(::getpid()) + "/fd/" + std::to_string(fd_) + "/" + name;
+    }
+
+private:
+    void close() {
+        if (fd_ >= 0)
+            ::close(fd_);
+        fd_ = -1;
+    }
+    std::string dir_;
+    int fd_ = -1;
+};
+
+// Writes `text` to a new file `name` in the folder (O_EXCL: never into someone else's file).
+void writeNewFile(const CacheDir& dir, const std::string& name, const std::string& text) {
+    const int fd = ::openat(dir.fd(), name.c_str(),
+                            O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    if (fd < 0)
+        throw ct::Error("JIT cache: cannot write '" + dir.path() + "/" + name +
+                        "': " + std::strerror(errno));
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0) {
+            const int error = errno;
+            ::close(fd);
+            ::unlinkat(dir.fd(), name.c_str(), 0);
+            throw ct::Error("JIT cache: cannot write '" + dir.path() + "/" + name +
+                            "': " + std::strerror(error));
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
 }
 
 std::string readFile(const std::string& path, std::size_t maxChars) {
@@ -112,17 +178,30 @@ int run(const std::vector<std::string>& args, const std::string& logPath) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-// Loads a library and checks its recorded hash; nullptr if it does not load or does not match,
-// with the reason in `why` (the loader's own message when dlopen failed).
-void* tryLoad(const std::string& path, const std::string& hash, std::string* why = nullptr) {
+// Loads the library `name` of the folder and checks its recorded hash; nullptr if it is missing,
+// does not load or does not match, with the reason in `why` (the loader's own message when
+// dlopen failed). The file must be a regular file of this user, not a link, and the loader is
+// given its path through the checked folder's descriptor, so what is loaded is a file of that
+// folder, which only this user can write into. (Another process of this user may rename an
+// identical build over it meanwhile: the recorded hash says it is the same code. A path of the
+// file's own descriptor would not do: the loader caches names, and descriptor numbers are reused.)
+void* tryLoad(const CacheDir& dir, const std::string& name, const std::string& hash,
+              std::string* why = nullptr) {
     auto fail = [&](const std::string& reason) -> void* {
         if (why)
             *why = reason;
         return nullptr;
     };
-    if (::access(path.c_str(), R_OK) != 0)
-        return fail("it is not readable");
-    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    const int fd = ::openat(dir.fd(), name.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0)
+        return fail(errno == ELOOP ? "it is a symbolic link" : "it is not readable");
+    struct stat checked;
+    const bool ok =
+        ::fstat(fd, &checked) == 0 && S_ISREG(checked.st_mode) && checked.st_uid == ::geteuid();
+    ::close(fd);
+    if (!ok)
+        return fail("it is not a regular file of this user");
+    void* handle = ::dlopen(dir.pinned(name).c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
         // dlerror() clears the message it returns: read it once.
         const char* message = ::dlerror();
@@ -190,43 +269,62 @@ std::string JitCompiler::hashOf(const std::string& source, const JitSettings& se
 std::shared_ptr<JitLibrary> JitCompiler::compile(const std::string& name, const std::string& source,
                                                  const JitSettings& settings) {
     checkIdentifier(name, "JitCompiler::compile");
-    const std::string dir = settings.cacheDir.empty() ? defaultCacheDir() : settings.cacheDir;
-    makeDirectories(dir);
-    checkCacheDir(dir);
+    const std::string dirPath = settings.cacheDir.empty() ? defaultCacheDir() : settings.cacheDir;
+    makeDirectories(dirPath);
+    const CacheDir dir(dirPath);
     const std::string hash = hashOf(source, settings);
-    const std::string stem = dir + "/" + name + "-" + hash;
-    const std::string libPath = stem + ".so";
+    const std::string stem = name + "-" + hash;
+    const std::string libName = stem + ".so";
+    const std::string libPath = dirPath + "/" + libName;
 
     std::lock_guard<std::mutex> lock(g_compileMutex);
-    void* handle = tryLoad(libPath, hash);
+    void* handle = tryLoad(dir, libName, hash);
     if (handle)
         return std::shared_ptr<JitLibrary>(new JitLibrary(handle, libPath));
 
-    // Miss, or a corrupt / mismatching entry: (re)build it under a temporary name, then rename.
-    const std::string tag = std::to_string(::getpid());
-    const std::string srcPath = stem + ".c";
-    const std::string tmpLib = stem + "." + tag + ".tmp.so";
-    const std::string logPath = stem + ".log";
-    {
-        std::ofstream out(srcPath);
-        out << source << "\nconst char* ct_source_hash(void) { return \"" << hash << "\"; }\n";
-        if (!out)
-            throw ct::Error("JIT cache: cannot write '" + srcPath + "'");
-    }
+    // Miss, or a corrupt / mismatching entry: build it under names of this process's own (other
+    // processes may build the same entry at the same time), then rename the results into place.
+    static std::atomic<unsigned> counter{0};
+    const std::string tag =
+        "." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1)) + ".tmp";
+    const std::string tmpSrc = stem + tag + ".c", tmpLib = stem + tag + ".so",
+                      tmpLog = stem + tag + ".log";
+    const auto removeTemporaries = [&] {
+        for (const std::string* f : {&tmpSrc, &tmpLib, &tmpLog})
+            ::unlinkat(dir.fd(), f->c_str(), 0);
+    };
+    writeNewFile(dir, tmpSrc,
+                 source + "\nconst char* ct_source_hash(void) { return \"" + hash + "\"; }\n");
     const std::string cc = compilerOf(settings);
-    const int status = run(
-        {cc, settings.optimization, "-fPIC", "-shared", "-std=c99", "-o", tmpLib, srcPath, "-lm"},
-        logPath);
-    if (status != 0) {
-        std::remove(tmpLib.c_str());
-        throw ct::Error("JIT: '" + cc + "' failed (exit " + std::to_string(status) + ") on '" +
-                        srcPath + "':\n" + readFile(logPath, 2000));
+    int status = 0;
+    try {
+        status = run({cc, settings.optimization, "-fPIC", "-shared", "-std=c99", "-o",
+                      dir.pinned(tmpLib), dir.pinned(tmpSrc), "-lm"},
+                     dir.pinned(tmpLog));
+    } catch (...) {
+        removeTemporaries();
+        throw;
     }
-    if (std::rename(tmpLib.c_str(), libPath.c_str()) != 0)
+    if (status != 0) {
+        const std::string log = readFile(dir.pinned(tmpLog), 2000);
+        // The source stays for reading the compiler's complaint against.
+        ::renameat(dir.fd(), tmpSrc.c_str(), dir.fd(), (stem + ".c").c_str());
+        removeTemporaries();
+        throw ct::Error("JIT: '" + cc + "' failed (exit " + std::to_string(status) + ") on '" +
+                        libPath + "' (source " + dirPath + "/" + stem + ".c):\n" + log);
+    }
+    ::unlinkat(dir.fd(), tmpLog.c_str(), 0);
+    ::fchmodat(dir.fd(), tmpLib.c_str(), 0700, 0);  // whatever the umask left
+    // The source stays next to the library for reading; both renames are atomic.
+    if (::renameat(dir.fd(), tmpSrc.c_str(), dir.fd(), (stem + ".c").c_str()) != 0 ||
+        ::renameat(dir.fd(), tmpLib.c_str(), dir.fd(), libName.c_str()) != 0) {
+        const int error = errno;
+        removeTemporaries();
         throw ct::Error("JIT cache: cannot move the library to '" + libPath +
-                        "': " + std::strerror(errno));
+                        "': " + std::strerror(error));
+    }
     std::string why;
-    handle = tryLoad(libPath, hash, &why);
+    handle = tryLoad(dir, libName, hash, &why);
     if (!handle)
         throw ct::Error("JIT: the compiled library '" + libPath + "' does not load: " + why);
     return std::shared_ptr<JitLibrary>(new JitLibrary(handle, libPath));

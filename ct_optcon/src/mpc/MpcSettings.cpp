@@ -22,8 +22,8 @@ std::string toString(MPC_MODE mode) {
 
 void mpc_settings::validate() const {
     std::ostringstream os;
-    if (mpc_mode_ < FIXED_FINAL_TIME || mpc_mode_ > RECEDING_HORIZON_WITH_FIXED_FINAL_TIME)
-        os << "unknown mpc_mode_ " << int(mpc_mode_);
+    if (mpc_mode < FIXED_FINAL_TIME || mpc_mode > RECEDING_HORIZON_WITH_FIXED_FINAL_TIME)
+        os << "unknown mpc_mode " << int(mpc_mode);
     else if (!(stateForwardIntegration_dt_ >= 1e-6) || !std::isfinite(stateForwardIntegration_dt_))
         os << "stateForwardIntegration_dt_ must be finite and >= 1e-6 s (a smaller step means "
               "millions of integration steps per cycle), got "
@@ -35,8 +35,8 @@ void mpc_settings::validate() const {
         os << "fixedDelayUs_ and additionalDelayUs_ must be >= 0";
     else if (!(minimumTimeHorizonMpc_ >= 0.0) || !std::isfinite(minimumTimeHorizonMpc_))
         os << "minimumTimeHorizonMpc_ must be finite and >= 0, got " << minimumTimeHorizonMpc_;
-    else if (maxIterationsPerCycle_ < 1)
-        os << "maxIterationsPerCycle_ must be >= 1, got " << maxIterationsPerCycle_;
+    else if (maxIterationsPerCycle_ < 1 || maxIterationsPerCycle_ > 100000)
+        os << "maxIterationsPerCycle_ must be in [1, 100000], got " << maxIterationsPerCycle_;
     else if (!(deadlineUs_ >= 0.0) || !std::isfinite(deadlineUs_))
         os << "deadlineUs_ must be finite and >= 0, got " << deadlineUs_;
     else if (stateForwardIntegration_ && postTruncation_)
@@ -56,7 +56,12 @@ void mpc_settings::load(const std::string& filename, const std::string& ns) {
         {"fixed_final_time", FIXED_FINAL_TIME},
         {"constant_receding_horizon", CONSTANT_RECEDING_HORIZON},
         {"fixed_final_time_with_min_time_horizon", FIXED_FINAL_TIME_WITH_MIN_TIME_HORIZON},
-        {"receding_horizon_with_fixed_final_time", RECEDING_HORIZON_WITH_FIXED_FINAL_TIME}};
+        {"receding_horizon_with_fixed_final_time", RECEDING_HORIZON_WITH_FIXED_FINAL_TIME},
+        // The original toolbox's files give the enum's value.
+        {"0", FIXED_FINAL_TIME},
+        {"1", CONSTANT_RECEDING_HORIZON},
+        {"2", FIXED_FINAL_TIME_WITH_MIN_TIME_HORIZON},
+        {"3", RECEDING_HORIZON_WITH_FIXED_FINAL_TIME}};
     const std::map<std::string, core::IntegrationType> integrators = {
         {"euler", core::EULER}, {"rk4", core::RK4}, {"ode45", core::ODE45}};
     const auto flag = [&](bool& target, const char* key) {
@@ -66,7 +71,9 @@ void mpc_settings::load(const std::string& filename, const std::string& ns) {
                                                     }));
     };
     detail::Handlers handlers = {
-        {"mpc_mode_", [&](const std::string& v) { s.mpc_mode_ = r.choice("mpc_mode_", v, modes); }},
+        {"mpc_mode", [&](const std::string& v) { s.mpc_mode = r.choice("mpc_mode", v, modes); }},
+        // The key as earlier versions of ct wrote it.
+        {"mpc_mode_", [&](const std::string& v) { s.mpc_mode = r.choice("mpc_mode_", v, modes); }},
         {"stateForwardIntegratorType_",
          [&](const std::string& v) {
              s.stateForwardIntegratorType_ =

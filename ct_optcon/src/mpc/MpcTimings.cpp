@@ -10,7 +10,7 @@ namespace optcon {
 
 double mpcTimeHorizon(const mpc_settings& s, double T0, double t0, double t) {
     const double elapsed = t - t0;
-    switch (s.mpc_mode_) {
+    switch (s.mpc_mode) {
         case FIXED_FINAL_TIME:
             return T0 - elapsed;
         case CONSTANT_RECEDING_HORIZON:
@@ -21,7 +21,7 @@ double mpcTimeHorizon(const mpc_settings& s, double T0, double t0, double t) {
             return elapsed <= s.minimumTimeHorizonMpc_ ? T0
                                                        : T0 - (elapsed - s.minimumTimeHorizonMpc_);
     }
-    throw ct::Error("mpcTimeHorizon: unknown mpc_mode_");
+    throw ct::Error("mpcTimeHorizon: unknown mpc_mode");
 }
 
 void MpcTimings::record(double prepareSeconds, double feedbackSeconds) {

@@ -94,20 +94,31 @@ std::string toString(NLOptConSettings::LQOCP_SOLVER solver) {
     return "unknown";
 }
 
+int NLOptConSettings::computeK(double T) const {
+    const double stages = T / dt;
+    if (!std::isfinite(stages) || stages < 0.0 || stages > kMaxStages + 0.5) {
+        std::ostringstream os;
+        os << "NLOptConSettings::computeK: the time horizon " << T << " over dt " << dt
+           << " is not between 0 and " << kMaxStages << " stages";
+        throw ct::Error(os.str());
+    }
+    return static_cast<int>(std::lround(stages));
+}
+
 void NLOptConSettings::validate() const {
     std::ostringstream os;
     if (nlocp_algorithm != GNMS && nlocp_algorithm != ILQR)
         os << "unknown nlocp_algorithm " << static_cast<int>(nlocp_algorithm);
     else if (!(dt > 0.0) || !std::isfinite(dt))
         os << "dt must be finite and > 0, got " << dt;
-    else if (K_sim < 1)
-        os << "K_sim must be >= 1, got " << K_sim;
+    else if (K_sim < 1 || K_sim > kMaxSubsteps)
+        os << "K_sim must be in [1, " << kMaxSubsteps << "], got " << K_sim;
     else if (K_shot < 1)
         os << "K_shot must be >= 1, got " << K_shot;
     else if (!(epsilon >= 0.0) || !std::isfinite(epsilon))
         os << "epsilon must be finite and >= 0, got " << epsilon;
-    else if (max_iterations < 1)
-        os << "max_iterations must be >= 1, got " << max_iterations;
+    else if (max_iterations < 1 || max_iterations > kMaxIterations)
+        os << "max_iterations must be in [1, " << kMaxIterations << "], got " << max_iterations;
     else if (!(min_cost_improvement >= 0.0))
         os << "min_cost_improvement must be >= 0, got " << min_cost_improvement;
     else if (!(maxDefectSum >= 0.0))
@@ -119,8 +130,8 @@ void NLOptConSettings::validate() const {
     else if (lqocp_solver != GNRICCATI_SOLVER && lqocp_solver != HPIPM_SOLVER &&
              lqocp_solver != IPM_SOLVER)
         os << "unknown lqocp_solver " << static_cast<int>(lqocp_solver);
-    else if (nThreads < 1)
-        os << "nThreads must be >= 1, got " << nThreads;
+    else if (nThreads < 1 || nThreads > kMaxThreads)
+        os << "nThreads must be in [1, " << kMaxThreads << "], got " << nThreads;
     if (!os.str().empty())
         throw ct::Error("NLOptConSettings: " + os.str());
     lineSearchSettings.validate();

@@ -10,7 +10,7 @@ namespace {
 constexpr double kW = 3.0, kZeta = 0.2, kG = 2.0, kU = 0.5, kT = 2.0;
 
 double oscillatorError(IntegrationType type, double dt) {
-    auto osc = std::make_shared<SecondOrderSystem<>>(
+    auto osc = std::make_shared<SecondOrderSystem>(
         kW, kZeta, kG, std::make_shared<ConstantController<2, 1>>(ControlVector<1>::Constant(kU)));
     Integrator<2> integrator(osc, type);
     const StateVector<2> x0(1.0, 0.0);
@@ -96,7 +96,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& p) { return toString(p.param.type); });
 
 TEST(Integrator, RecordsTheTrajectoryItPasses) {
-    auto osc = std::make_shared<SecondOrderSystem<>>(kW, kZeta);
+    auto osc = std::make_shared<SecondOrderSystem>(kW, kZeta);
     Integrator<2> integrator(osc, RK4);
     StateVector<2> x(1.0, 0.0);
     StateVectorArray<2> xs;
@@ -113,7 +113,7 @@ TEST(Integrator, RecordsTheTrajectoryItPasses) {
 }
 
 TEST(Integrator, IntegrateConstStopsAtTheLastGridPointNotAfterTf) {
-    auto osc = std::make_shared<SecondOrderSystem<>>(1.0);
+    auto osc = std::make_shared<SecondOrderSystem>(1.0);
     Integrator<2> integrator(osc, EULERCT);
     StateVector<2> x(1.0, 0.0);
     StateVectorArray<2> xs;

@@ -8,8 +8,8 @@ using namespace ct::core;
 namespace {
 constexpr double kW = 3.0, kZeta = 0.2, kT = 2.0;
 
-std::shared_ptr<SecondOrderSystem<>> makeOscillator() {
-    return std::make_shared<SecondOrderSystem<>>(kW, kZeta);
+std::shared_ptr<SecondOrderSystem> makeOscillator() {
+    return std::make_shared<SecondOrderSystem>(kW, kZeta);
 }
 
 double adaptiveError(IntegrationType type, double tol, std::size_t* steps = nullptr) {
@@ -101,7 +101,7 @@ TEST(IntegratorAdaptive, EventHandlerStopsTheIntegration) {
         double firedAt = -1.0;
     };
     auto event = std::make_shared<ZeroCrossing>();
-    auto osc = std::make_shared<SecondOrderSystem<>>(2.0, 0.0);
+    auto osc = std::make_shared<SecondOrderSystem>(2.0, 0.0);
     Integrator<2> integrator(osc, RK4, {event});
     StateVector<2> x(1.0, 0.0);
     StateVectorArray<2> xs;

@@ -32,7 +32,7 @@ bool contains(const std::string& s, const std::string& part) {
 }  // namespace
 
 TEST(IntegratorInput, RejectsNonPositiveOrNonFiniteDt) {
-    Integrator<2> integrator(std::make_shared<SecondOrderSystem<>>(1.0), RK4);
+    Integrator<2> integrator(std::make_shared<SecondOrderSystem>(1.0), RK4);
     StateVector<2> x(1.0, 0.0);
     for (double dt : {0.0, -0.01, std::nan(""), std::numeric_limits<double>::infinity()}) {
         EXPECT_THROW(integrator.integrate_const(x, 0.0, 1.0, dt), ct::Error) << dt;
@@ -54,7 +54,7 @@ TEST(IntegratorInput, RejectsDynamicStatesOfTheWrongLength) {
 }
 
 TEST(IntegratorInput, RejectsNonFiniteInitialState) {
-    Integrator<2> integrator(std::make_shared<SecondOrderSystem<>>(1.0), RK4);
+    Integrator<2> integrator(std::make_shared<SecondOrderSystem>(1.0), RK4);
     StateVector<2> x(std::nan(""), 0.0);
     EXPECT_THROW(integrator.integrate_n_steps(x, 0.0, 10, 0.01), ct::Error);
 }
@@ -75,12 +75,12 @@ TEST(IntegratorInput, NonFiniteStateNamesTheStepAndTime) {
 
 TEST(IntegratorInput, NullSystemAndNullHandlers) {
     EXPECT_THROW((Integrator<2>(nullptr, RK4)), ct::Error);
-    EXPECT_THROW((Integrator<2>(std::make_shared<SecondOrderSystem<>>(1.0), RK4, {nullptr})),
+    EXPECT_THROW((Integrator<2>(std::make_shared<SecondOrderSystem>(1.0), RK4, {nullptr})),
                  ct::Error);
 }
 
 TEST(IntegratorInput, MaxStepsGuardsAgainstRunaways) {
-    Integrator<2> integrator(std::make_shared<SecondOrderSystem<>>(1.0), RK4);
+    Integrator<2> integrator(std::make_shared<SecondOrderSystem>(1.0), RK4);
     integrator.setMaxNumSteps(50);
     StateVector<2> x(1.0, 0.0);
     EXPECT_THROW(integrator.integrate_const(x, 0.0, 1.0, 0.01), ct::Error);

@@ -77,7 +77,7 @@ TEST(SymplecticIntegrator, DynamicSizeSymplecticSystemMatchesFixed) {
 }
 
 TEST(SymplecticIntegrator, NonSymplecticSystemIsRejected) {
-    auto osc = std::make_shared<SecondOrderSystem<>>(1.0);
+    auto osc = std::make_shared<SecondOrderSystem>(1.0);
     EXPECT_THROW((Integrator<2>(osc, EULER_SYM)), ct::Error);
     EXPECT_THROW((Integrator<2>(osc, RK_SYM)), ct::Error);
     // A symplectic system still runs with ordinary schemes through x' = [p'; v'].

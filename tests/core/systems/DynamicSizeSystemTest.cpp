@@ -7,7 +7,7 @@
 using namespace ct::core;
 
 TEST(DynamicSizeSystem, EvaluatesTheWrappedSystem) {
-    auto oscillator = std::make_shared<SecondOrderSystem<>>(3.0, 0.2, 2.0);  // w_n, zeta, g_dc
+    auto oscillator = std::make_shared<SecondOrderSystem>(3.0, 0.2, 2.0);  // w_n, zeta, g_dc
     DynamicSizeSystem<2, 1> sys(oscillator);
     EXPECT_EQ(sys.stateDim(), 2);
     EXPECT_EQ(sys.controlDim(), 1);
@@ -29,7 +29,7 @@ TEST(DynamicSizeSystem, EvaluatesTheWrappedSystem) {
 }
 
 TEST(DynamicSizeSystem, CopiesCloneTheWrappedSystemAndSizesAreChecked) {
-    auto oscillator = std::make_shared<SecondOrderSystem<>>(3.0);
+    auto oscillator = std::make_shared<SecondOrderSystem>(3.0);
     DynamicSizeSystem<2, 1> sys(oscillator);
     std::unique_ptr<DynamicSizeSystem<2, 1>> copy(sys.clone());
     EXPECT_NE(&copy->wrapped(), &sys.wrapped());
@@ -45,7 +45,7 @@ TEST(DynamicSizeSystem, CopiesCloneTheWrappedSystemAndSizesAreChecked) {
 }
 
 TEST(DynamicSizeLinearizer, ReturnsTheWrappedJacobians) {
-    auto oscillator = std::make_shared<SecondOrderSystem<>>(3.0, 0.2, 2.0);
+    auto oscillator = std::make_shared<SecondOrderSystem>(3.0, 0.2, 2.0);
     auto numeric = std::make_shared<SystemLinearizer<2, 1>>(oscillator, true);
     DynamicSizeLinearizer<2, 1> lin(numeric);
     const Eigen::VectorXd x = Eigen::Vector2d(0.3, -1.2), u = Eigen::VectorXd::Constant(1, 0.7);

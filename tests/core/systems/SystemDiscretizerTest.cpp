@@ -72,7 +72,7 @@ TEST(SystemDiscretizer, DynamicSize) {
 }
 
 TEST(SystemDiscretizer, RejectsBadSettings) {
-    auto osc = std::make_shared<SecondOrderSystem<>>(1.0);
+    auto osc = std::make_shared<SecondOrderSystem>(1.0);
     EXPECT_THROW((SystemDiscretizer<2, 1>(osc, 0.0)), ct::Error);
     EXPECT_THROW((SystemDiscretizer<2, 1>(osc, -0.1)), ct::Error);
     EXPECT_THROW((SystemDiscretizer<2, 1>(osc, std::nan(""))), ct::Error);

@@ -293,6 +293,20 @@ TEST(CostFunctionLoader, ErrorsNameTheFileTheBlockAndTheKey) {
     EXPECT_NE(e.find("'lots'"), std::string::npos) << e;
     e = errorOf("nothing 1\n");
     EXPECT_NE(e.find("no 'termN' blocks"), std::string::npos) << e;
+    // A misspelled term block would have been skipped; other blocks may share the file.
+    for (const char* misspelled : {"trem1", "term_1", "Term1", "term"}) {
+        e = errorOf(
+            "term0\n{\n kind linear\n type 0\n weights\n {\n  a\n  {\n  }\n  b\n  "
+            "{\n  }\n }\n}\n" +
+            std::string(misspelled) + "\n{\n kind linear\n type 0\n weights\n {\n }\n}\n");
+        EXPECT_NE(e.find(std::string("block '") + misspelled +
+                         "': looks like a cost term but is not named term<N>"),
+                  std::string::npos)
+            << e;
+    }
+    EXPECT_EQ(errorOf("solver\n{\n max_iterations 5\n}\nterm0\n{\n kind linear\n type 0\n "
+                      "weights\n {\n  a\n  {\n  }\n  b\n  {\n  }\n }\n}\n"),
+              "");
     e = errorOf("term0\n{\n kind linear\n");
     EXPECT_NE(e.find("malformed"), std::string::npos) << e;
     EXPECT_THROW((CostFunctionAnalytical<2, 1>("/nonexistent/cost.info")), ct::Error);

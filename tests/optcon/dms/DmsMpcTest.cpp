@@ -40,7 +40,7 @@ TEST(DmsMpcTest, RecedingHorizonSwingsUpAndHolds) {
     s.solverSettings_.ipoptSettings_.tol_ = 1e-8;
     s.solverSettings_.ipoptSettings_.max_iter_ = 100;
     mpc_settings m;
-    m.mpc_mode_ = CONSTANT_RECEDING_HORIZON;
+    m.mpc_mode = CONSTANT_RECEDING_HORIZON;
     MPC<DmsSolver<2, 1>> mpc(pendulumProblem(T), s, m);
     mpc.setInitialGuess(pendulumGuess(N, T / N, true));
     Eigen::Vector2d x = Eigen::Vector2d::Zero();
@@ -65,7 +65,7 @@ TEST(DmsMpcTest, FixedFinalTimeShortensTheShots) {
     const int N = 30;
     DmsSettings s = dmsSettings(N, T, 0.01);
     mpc_settings m;
-    m.mpc_mode_ = FIXED_FINAL_TIME;
+    m.mpc_mode = FIXED_FINAL_TIME;
     MPC<DmsSolver<2, 1>> mpc(pendulumProblem(T), s, m);
     mpc.setInitialGuess(pendulumGuess(N, T / N, true));
     // The open-loop optimum from rest, for comparison.

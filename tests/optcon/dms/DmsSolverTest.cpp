@@ -60,7 +60,7 @@ private:
 //! The final state when the solution's controls drive the oscillator from x0, shot after shot
 //! with Dormand-Prince at tight tolerances (not the DMS integrator, not its nodes).
 Eigen::Vector2d simulateControls(const Dms& dms, bool linear) {
-    auto system = std::make_shared<ct::core::SecondOrderSystem<double>>(0.5, 0.01);
+    auto system = std::make_shared<ct::core::SecondOrderSystem>(0.5, 0.01);
     ct::core::Integrator<2> integrator(system, ct::core::ODE45);
     integrator.setTolerances(1e-12, 1e-12);
     const auto& u = dms.getControls();

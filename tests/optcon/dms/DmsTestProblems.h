@@ -14,7 +14,7 @@ namespace ct_test {
 inline ct::optcon::ContinuousOptConProblem<2, 1> oscillatorProblem(double T = 5.0) {
     using namespace ct::optcon;
     const double w = 0.5, zeta = 0.01;
-    auto system = std::make_shared<ct::core::SecondOrderSystem<double>>(w, zeta);
+    auto system = std::make_shared<ct::core::SecondOrderSystem>(w, zeta);
     Eigen::Matrix2d A;
     A << 0, 1, -w * w, -2 * zeta * w;
     const Eigen::Vector2d B(0, 1.0);  // SecondOrderSystem: g_dc u, g_dc = 1

@@ -59,15 +59,15 @@ Policy zeroGuess(int K, double dt) {
 TEST(MpcTimeHorizon, EveryModeGivesItsHorizon) {
     mpc_settings s;
     s.minimumTimeHorizonMpc_ = 0.4;
-    s.mpc_mode_ = CONSTANT_RECEDING_HORIZON;
+    s.mpc_mode = CONSTANT_RECEDING_HORIZON;
     EXPECT_DOUBLE_EQ(mpcTimeHorizon(s, 1.0, 2.0, 2.7), 1.0);
-    s.mpc_mode_ = FIXED_FINAL_TIME;
+    s.mpc_mode = FIXED_FINAL_TIME;
     EXPECT_DOUBLE_EQ(mpcTimeHorizon(s, 1.0, 2.0, 2.25), 0.75);
     EXPECT_LE(mpcTimeHorizon(s, 1.0, 2.0, 3.0), 0.0);
-    s.mpc_mode_ = FIXED_FINAL_TIME_WITH_MIN_TIME_HORIZON;
+    s.mpc_mode = FIXED_FINAL_TIME_WITH_MIN_TIME_HORIZON;
     EXPECT_DOUBLE_EQ(mpcTimeHorizon(s, 1.0, 2.0, 2.25), 0.75);
     EXPECT_DOUBLE_EQ(mpcTimeHorizon(s, 1.0, 2.0, 2.9), 0.4);
-    s.mpc_mode_ = RECEDING_HORIZON_WITH_FIXED_FINAL_TIME;
+    s.mpc_mode = RECEDING_HORIZON_WITH_FIXED_FINAL_TIME;
     EXPECT_DOUBLE_EQ(mpcTimeHorizon(s, 1.0, 2.0, 2.3), 1.0);
     EXPECT_NEAR(mpcTimeHorizon(s, 1.0, 2.0, 2.9), 0.5, 1e-12);
     EXPECT_LE(mpcTimeHorizon(s, 1.0, 2.0, 3.5), 0.0);
@@ -88,13 +88,13 @@ TEST(MpcTimings, PercentilesAndDeadlines) {
 
 TEST(MpcSettings, LoadsAndRejects) {
     const std::string file = ::testing::TempDir() + "/ct_mpc_settings.info";
-    std::ofstream(file) << "mpc\n{\n  mpc_mode_ fixed_final_time_with_min_time_horizon\n"
+    std::ofstream(file) << "mpc\n{\n  mpc_mode fixed_final_time_with_min_time_horizon\n"
                            "  stateForwardIntegration_ true\n  fixedDelayUs_ 2500\n"
                            "  minimumTimeHorizonMpc_ 0.3\n  coldStart_ false\n}\n"
                            "bad\n{\n  fixedDelayUs_ -3\n}\nunknown\n{\n  coldstart_ true\n}\n";
     mpc_settings s;
     s.load(file, "mpc");
-    EXPECT_EQ(s.mpc_mode_, FIXED_FINAL_TIME_WITH_MIN_TIME_HORIZON);
+    EXPECT_EQ(s.mpc_mode, FIXED_FINAL_TIME_WITH_MIN_TIME_HORIZON);
     EXPECT_TRUE(s.stateForwardIntegration_);
     EXPECT_EQ(s.fixedDelayUs_, 2500);
     EXPECT_DOUBLE_EQ(s.minimumTimeHorizonMpc_, 0.3);
@@ -108,6 +108,23 @@ TEST(MpcSettings, LoadsAndRejects) {
     EXPECT_THROW(s.load(file, "missing"), ct::Error);
     // A rejected file leaves the settings as they were.
     EXPECT_EQ(s.fixedDelayUs_, 2500);
+    // The original toolbox's files give the mode's number; earlier ct files wrote mpc_mode_.
+    const std::string original = ::testing::TempDir() + "/ct_mpc_settings_original.info";
+    std::ofstream(original) << "mpc\n{\n  mpc_mode 3\n}\nold\n{\n  mpc_mode_ 0\n}\n";
+    s.load(original, "mpc");
+    EXPECT_EQ(s.mpc_mode, RECEDING_HORIZON_WITH_FIXED_FINAL_TIME);
+    s.load(original, "old");
+    EXPECT_EQ(s.mpc_mode, FIXED_FINAL_TIME);
+    mpc_settings forever;
+    forever.maxIterationsPerCycle_ = 2000000000;
+    try {
+        forever.validate();
+        ADD_FAILURE() << "no exception";
+    } catch (const ct::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("maxIterationsPerCycle_ must be in [1, 100000]"),
+                  std::string::npos)
+            << e.what();
+    }
     // A forward-integration step so small that every cycle would take millions of steps.
     mpc_settings tiny;
     tiny.stateForwardIntegration_dt_ = 1e-9;
@@ -179,6 +196,40 @@ TEST(MPC, ReproducesTheInfiniteHorizonLQRClosedLoop) {
     EXPECT_FALSE(mpc.timeHorizonReached());
 }
 
+namespace {
+// A handler of its own: a derived class is not assumed to warm start by the stage shift unless
+// it says so.
+class CountingHandler : public MpcPolicyHandler<2, 1> {
+public:
+    explicit CountingHandler(bool stageShift) : stageShift_(stageShift) {}
+    bool warmStartIsStageShift() const override { return stageShift_; }
+
+private:
+    bool stageShift_;
+};
+class PlainDerivedHandler : public MpcPolicyHandler<2, 1> {};
+}  // namespace
+
+TEST(MPC, TheHandlerSaysWhetherItsWarmStartIsTheStageShift) {
+    const double dt = 0.01, T = 0.3;
+    const LQSetup lq(dt);
+    EXPECT_TRUE((MpcPolicyHandler<2, 1>().warmStartIsStageShift()));
+    EXPECT_FALSE(PlainDerivedHandler().warmStartIsStageShift());
+    for (const bool stageShift : {true, false}) {
+        MPC<Solver> mpc(lq.problem(T, Eigen::Vector2d(1.0, 0.0)), rtiSettings(dt), mpc_settings(),
+                        std::make_shared<CountingHandler>(stageShift));
+        mpc.setInitialGuess(zeroGuess(int(T / dt), dt));
+        Eigen::Vector2d x(1.0, 0.0);
+        Policy policy;
+        double tPolicy = 0;
+        for (int k = 0; k < 10; ++k) {
+            mpc.prepareIteration(k * dt);
+            ASSERT_TRUE(mpc.finishIteration(x, k * dt, policy, tPolicy));
+        }
+        EXPECT_EQ(mpc.numShiftedWarmStarts(), stageShift ? 9 : 0);
+    }
+}
+
 TEST(MPC, TracksATimeVaryingReferenceOnItsOwnClock) {
     // The reference position steps from 0 to 1 at MPC time 1 s (100 samples of 10 ms, held
     // after). The MPC's first cycle is at t = 10 s, so its clock reads t - 10.
@@ -226,7 +277,7 @@ TEST(MPC, FixedFinalTimeShrinksTheHorizonUntilItIsUsedUp) {
     const LQSetup lq;
     const double dt = 0.01;
     mpc_settings s;
-    s.mpc_mode_ = FIXED_FINAL_TIME;
+    s.mpc_mode = FIXED_FINAL_TIME;
     MPC<Solver> mpc(lq.problem(0.2, Eigen::Vector2d(1, 0)), rtiSettings(dt), s);
     mpc.setInitialGuess(zeroGuess(20, dt));
     Eigen::Vector2d x(1, 0);

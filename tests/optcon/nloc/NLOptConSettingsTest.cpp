@@ -149,3 +149,17 @@ ilqr
     const std::string badTol = errorOf("ilqr\n{\n maxConstraintViolation -1\n}\n");
     EXPECT_NE(badTol.find("maxConstraintViolation"), std::string::npos) << badTol;
 }
+
+TEST(NLOptConSettings, BoundsWhatWouldExhaustMemoryOrRunForHours) {
+    for (const auto& [key, value] : {std::pair<const char*, const char*>{"nThreads", "100000"},
+                                     {"max_iterations", "5000000"},
+                                     {"K_sim", "1000000000"}}) {
+        const std::string e = errorOf(std::string("ilqr\n{\n  ") + key + " " + value + "\n}\n");
+        EXPECT_NE(e.find(std::string(key) + " must be in [1, "), std::string::npos) << e;
+    }
+    NLOptConSettings s;
+    s.nThreads = NLOptConSettings::kMaxThreads;
+    s.max_iterations = NLOptConSettings::kMaxIterations;
+    s.K_sim = NLOptConSettings::kMaxSubsteps;
+    EXPECT_NO_THROW(s.validate());
+}

@@ -3,6 +3,8 @@
 // (the gradient of the single-shooting objective, re-implemented here, and Newton's method on it).
 #include <gtest/gtest.h>
 
+#include <ct/core/systems/LTISystem.h>
+
 #include "TestProblems.h"
 
 using namespace ct::optcon;
@@ -191,7 +193,42 @@ TEST(NLOptConSolver, RejectsBadInput) {
     bad.dt = kDt;
     bad.K_sim = 0;
     EXPECT_THROW((NLOptConSolver<2, 1>(problem, bad)), ct::Error);
+    // Resource bounds: a horizon of 1e12 stages (int overflow before), of 2 million stages
+    // (more than the bound), of more memory than the bound; each names what was too much.
     using Problem = ContinuousOptConProblem<2, 1>;
+    const auto messageOf = [&](double tf, double dt) {
+        NLOptConSettings s = ct_test::tightSettings(NLOptConSettings::GNMS, 1, dt);
+        try {
+            NLOptConSolver<2, 1>(
+                Problem(tf, Eigen::Vector2d::Zero(), std::make_shared<Pendulum<>>(),
+                        ct_test::pendulumCost<2, 1>()),
+                s);
+        } catch (const ct::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no exception");
+    };
+    EXPECT_NE(messageOf(1e10, 0.01).find("stages, more than 1000000"), std::string::npos);
+    EXPECT_NE(messageOf(2e4, 0.01).find("stages, more than 1000000"), std::string::npos);
+    {
+        // 5000 stages of 200 states: about 19 GB of workspace, refused before any is allocated.
+        constexpr int Dyn = Eigen::Dynamic;
+        auto system = std::make_shared<ct::core::LTISystem<Dyn, Dyn>>(
+            Eigen::MatrixXd::Zero(200, 200), Eigen::MatrixXd::Zero(200, 1));
+        auto cost = std::make_shared<CostFunctionAnalytical<Dyn, Dyn>>(200, 1);
+        cost->addIntermediateTerm(std::make_shared<TermQuadratic<Dyn, Dyn>>(
+            Eigen::MatrixXd::Identity(200, 200), Eigen::MatrixXd::Identity(1, 1)));
+        ContinuousOptConProblem<Dyn, Dyn> big(50.0, Eigen::VectorXd::Zero(200), system, cost,
+                                              system);
+        try {
+            NLOptConSolver<Dyn, Dyn>(big, ct_test::tightSettings(NLOptConSettings::GNMS, 1, 0.01));
+            ADD_FAILURE() << "no exception";
+        } catch (const ct::Error& e) {
+            EXPECT_NE(std::string(e.what()).find("GB of workspace, more than 16 GB"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
     EXPECT_THROW(Problem(-1.0, Eigen::Vector2d::Zero(), std::make_shared<Pendulum<>>(),
                          ct_test::pendulumCost<2, 1>()),
                  ct::Error);

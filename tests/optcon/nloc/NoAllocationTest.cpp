@@ -68,7 +68,7 @@ TEST(NoAllocation, MultipleShootingIterationsOnOneAndTwoThreads) {
 namespace {
 // MPC cycles (warm start shifted in place, one GNMS iteration, the policy handed out) after the
 // first few, with `threads` solver threads.
-long allocationsDuringMpcCycles(int threads) {
+long allocationsDuringMpcCycles(int threads, bool delayCompensation = false) {
     constexpr double dt = 0.05;
     constexpr int K = 40;
     auto s = ct_test::tightSettings(NLOptConSettings::GNMS, 1, dt);
@@ -76,6 +76,12 @@ long allocationsDuringMpcCycles(int threads) {
     s.nThreads = threads;
     mpc_settings m;
     m.useExternalTiming_ = true;
+    if (delayCompensation) {
+        // 10 ms of delay, integrated forward in 10 RK4 steps under the running policy.
+        m.stateForwardIntegration_ = true;
+        m.fixedDelayUs_ = 10000;
+        m.stateForwardIntegration_dt_ = 0.001;
+    }
     MPC<NLOptConSolver<2, 1>> mpc(ct_test::pendulumProblem(K * dt), s, m);
     mpc.setInitialGuess(ct_test::pendulumGuess(K, dt, false));
     ct::core::StateFeedbackController<2, 1> policy;
@@ -103,4 +109,8 @@ long allocationsDuringMpcCycles(int threads) {
 TEST(NoAllocation, MpcCycleOnOneAndTwoThreads) {
     EXPECT_EQ(allocationsDuringMpcCycles(1), 0);
     EXPECT_EQ(allocationsDuringMpcCycles(2), 0);  // the pipelined preparation
+}
+
+TEST(NoAllocation, MpcCycleWithDelayCompensation) {
+    EXPECT_EQ(allocationsDuringMpcCycles(1, true), 0);
 }

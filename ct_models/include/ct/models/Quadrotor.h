@@ -13,10 +13,12 @@ namespace models {
  * moments tau_x, tau_y, tau_z) in body axes. p' = v, e' = T(e)^-1 w_B, v' = R e_z f / m + g,
  * w_B' = J^-1 (tau - w_B x J w_B). Parameters: m = 0.5 kg, J = diag(2.32e-3, 2.32e-3, 4e-3)
  * kg m^2 (plausible values for a 0.5 kg quadrotor, not from a datasheet).
- * Usage: `auto quad = std::make_shared<Quadrotor<>>(); Integrator<12> integ(quad, RK4);`
+ * The template is QuadrotorT (QuadrotorT<ADCGScalar> for generated derivatives); Quadrotor is the
+ * double one, a plain class name as in the original toolbox (`Quadrotor::STATE_DIM` compiles).
+ * Usage: `auto quad = std::make_shared<Quadrotor>(); Integrator<12> integ(quad, RK4);`
  */
 template <typename SCALAR = double>
-class Quadrotor : public core::ControlledSystem<12, 4, SCALAR> {
+class QuadrotorT : public core::ControlledSystem<12, 4, SCALAR> {
 public:
     static constexpr int STATE_DIM = 12, CONTROL_DIM = 4;
     static constexpr double mass = 0.5, Jxx = 0.00232, Jyy = 0.00232, Jzz = 0.004, g = 9.81;
@@ -25,7 +27,7 @@ public:
     using typename Base::StateVectorT;
     using typename Base::time_t;
 
-    Quadrotor* clone() const override { return new Quadrotor(*this); }
+    QuadrotorT* clone() const override { return new QuadrotorT(*this); }
 
     //! The thrust that holds the quadrotor still.
     static constexpr double hoverThrust() { return mass * g; }
@@ -47,6 +49,9 @@ public:
         dx(11) = rhs(2) / S(Jzz);
     }
 };
+
+//! The quadrotor on double, under the original toolbox's plain class name.
+using Quadrotor = QuadrotorT<double>;
 
 }  // namespace models
 }  // namespace ct

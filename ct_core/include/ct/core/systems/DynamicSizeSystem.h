@@ -15,7 +15,7 @@ namespace core {
  * It lets fixed-size models run in the dynamic-size solvers and MPC compiled once into
  * libct_optcon, so that user code compiles no solver template. Copies clone the wrapped system
  * (each solver thread gets its own). The copies in and out are the only overhead.
- * Usage: `auto sys = std::make_shared<DynamicSizeSystem<12, 4>>(std::make_shared<Quadrotor<>>());`
+ * Usage: `auto sys = std::make_shared<DynamicSizeSystem<12, 4>>(std::make_shared<Quadrotor>());`
  */
 template <int STATE_DIM, int CONTROL_DIM>
 class DynamicSizeSystem : public ControlledSystem<Eigen::Dynamic, Eigen::Dynamic, double> {

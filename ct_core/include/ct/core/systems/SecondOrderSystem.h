@@ -12,11 +12,15 @@ namespace core {
  *
  * The same equation and parameter names as the original Control Toolbox, so results compare
  * one to one (the steady state for a constant u is g_dc u / w_n^2).
- * Usage: `auto osc = std::make_shared<SecondOrderSystem<>>(10.0, 0.1);  // w_n, zeta`
+ * As in the original, the template on the scalar is tpl::SecondOrderSystem and SecondOrderSystem
+ * is the double one (so `SecondOrderSystem::STATE_DIM` compiles).
+ * Usage: `auto osc = std::make_shared<SecondOrderSystem>(10.0, 0.1);  // w_n, zeta`
  */
+namespace tpl {
 template <typename SCALAR = double>
 class SecondOrderSystem : public ControlledSystem<2, 1, SCALAR> {
 public:
+    static constexpr int STATE_DIM = 2, CONTROL_DIM = 1;
     using Base = ControlledSystem<2, 1, SCALAR>;
     using typename Base::ControllerT;
     using typename Base::ControlVectorT;
@@ -61,6 +65,10 @@ public:
 private:
     SCALAR w_n_, w_n_square_, zeta_, g_dc_;
 };
+}  // namespace tpl
+
+//! The oscillator on double, under the original toolbox's plain name.
+using SecondOrderSystem = tpl::SecondOrderSystem<double>;
 
 }  // namespace core
 }  // namespace ct

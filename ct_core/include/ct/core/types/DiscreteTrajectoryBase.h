@@ -1,5 +1,8 @@
 #pragma once
 
+#include <iostream>
+#include <type_traits>
+
 #include <string>
 
 #include "DiscreteArray.h"
@@ -54,6 +57,19 @@ public:
     //! The samples `data` at t0 + k dt, in this trajectory's storage: no allocation when the
     //! number and sizes of the samples are unchanged (a policy refreshed every MPC cycle).
     void setUniformData(const DataArray& data, const SCALAR& dt, const SCALAR& t0 = SCALAR(0));
+
+    //! Writes "t: value" per sample, one line each (the original's print()).
+    void print(std::ostream& os = std::cout) const {
+        for (std::size_t k = 0; k < data_.size(); ++k) {
+            os << time_[k] << ":";
+            if constexpr (std::is_arithmetic<T>::value)
+                os << " " << data_[k];
+            else
+                for (Eigen::Index i = 0; i < data_[k].size(); ++i)
+                    os << " " << data_[k](i);
+            os << "\n";
+        }
+    }
 
     SCALAR startTime() const { return time_.startTime(); }
     SCALAR finalTime() const { return time_.finalTime(); }

@@ -82,6 +82,8 @@ private:
 }  // namespace tpl
 
 using TimeArray = tpl::TimeArray<double>;
+//! A time in seconds (the original toolbox's name).
+using Time = double;
 
 }  // namespace core
 }  // namespace ct

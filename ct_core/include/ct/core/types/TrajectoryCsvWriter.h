@@ -34,12 +34,16 @@ public:
     void addSampled(const std::string& prefix, const DiscreteTrajectoryBase<T, double>& traj,
                     const std::vector<std::string>& names = {});
 
-    //! Writes the file; throws ct::Error naming the path if it cannot be written.
+    //! Writes the file: into a temporary file next to it, renamed over `path` only when every
+    //! byte was written, so a full disk or a crash leaves the old file; throws ct::Error naming
+    //! the path if it cannot be written.
     void write(const std::string& path) const;
 
     std::size_t numColumns() const { return columns_.size() + 1; }
 
 private:
+    [[noreturn]] static void throwEntrySizeMismatch(const std::string& prefix, std::size_t entry,
+                                                    std::size_t size, std::size_t expected);
     void addColumns(const std::string& prefix, std::size_t width, std::size_t rows,
                     const std::vector<std::string>& names, const std::vector<double>& rowMajor);
 
@@ -53,12 +57,16 @@ void TrajectoryCsvWriter::add(const std::string& prefix, const DiscreteArray<T>&
                               const std::vector<std::string>& names) {
     std::vector<double> flat;
     std::size_t width = 0;
-    for (const auto& v : values) {
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        const auto& v = values[k];
         if constexpr (std::is_arithmetic<T>::value) {
             width = 1;
             flat.push_back(static_cast<double>(v));
         } else {
-            width = static_cast<std::size_t>(v.size());
+            if (k == 0)
+                width = static_cast<std::size_t>(v.size());
+            else if (static_cast<std::size_t>(v.size()) != width)
+                throwEntrySizeMismatch(prefix, k, static_cast<std::size_t>(v.size()), width);
             for (Eigen::Index i = 0; i < v.size(); ++i)
                 flat.push_back(static_cast<double>(v(i)));
         }

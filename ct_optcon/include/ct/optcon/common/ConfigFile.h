@@ -7,12 +7,26 @@
 namespace ct {
 namespace optcon {
 
+//! Blocks nested deeper than this are refused (settings files need three or four levels).
+constexpr int kMaxConfigNesting = 64;
+
 /**
  * @brief Reads a settings file as INFO (Boost.PropertyTree's format, the original toolbox's), or
- * as JSON when its name ends in .json. A missing or malformed file throws a ct::Error naming the
- * file (and the line for parse errors). Usage: `auto tree = readConfigFile("cost.info");`
+ * as JSON when its name ends in .json. A missing, malformed or hostile file throws a ct::Error
+ * naming the file (and the line for parse errors): a key given twice in a block, blocks nested
+ * deeper than kMaxConfigNesting, a file (with its INFO `#include`s) over a few megabytes, an
+ * include of something that is not a regular file (`/dev/zero`) or includes nested over 8 deep.
+ * Usage: `auto tree = readConfigFile("cost.info");`
  */
 boost::property_tree::ptree readConfigFile(const std::string& filename);
+
+/**
+ * @brief readConfigFile's parser on text in memory (INFO, or JSON if `json`); `name` is the
+ * file name its errors give. INFO includes are read relative to the working directory, as
+ * Boost's parser does. Usage: `auto tree = parseConfigText("a 1\n", false, "<string>");`
+ */
+boost::property_tree::ptree parseConfigText(const std::string& text, bool json,
+                                            const std::string& name);
 
 /**
  * @brief Parses a matrix block of sparse entries `(row,col) value` and an optional `scaling`

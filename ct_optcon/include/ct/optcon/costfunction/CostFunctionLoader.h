@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cctype>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -39,20 +40,44 @@ namespace optcon {
  * Usage: `loadCostFunctionTerms("cost.info", cost);`
  */
 template <int STATE_DIM, int CONTROL_DIM>
+void loadCostFunctionTerms(const boost::property_tree::ptree& tree, const std::string& filename,
+                           CostFunctionQuadratic<STATE_DIM, CONTROL_DIM>& cost,
+                           bool verbose = false);
+
+template <int STATE_DIM, int CONTROL_DIM>
 void loadCostFunctionTerms(const std::string& filename,
                            CostFunctionQuadratic<STATE_DIM, CONTROL_DIM>& cost,
                            bool verbose = false) {
+    loadCostFunctionTerms(readConfigFile(filename), filename, cost, verbose);
+}
+
+//! The same from a settings tree already read (parseConfigText); `filename` names it in errors.
+template <int STATE_DIM, int CONTROL_DIM>
+void loadCostFunctionTerms(const boost::property_tree::ptree& tree, const std::string& filename,
+                           CostFunctionQuadratic<STATE_DIM, CONTROL_DIM>& cost, bool verbose) {
     using boost::property_tree::ptree;
     using TermPtr = std::shared_ptr<TermBase<STATE_DIM, CONTROL_DIM>>;
     const int n = cost.stateDim(), m = cost.controlDim();
-    const ptree tree = readConfigFile(filename);
     int loaded = 0;
     // Terms are added only after every block parsed, so that a bad file changes nothing.
     std::vector<std::pair<TermPtr, bool>> parsed;
     for (const auto& top : tree) {
         const std::string block = top.first;
-        if (block.compare(0, 4, "term") != 0)
+        const bool termName = block.size() > 4 && block.compare(0, 4, "term") == 0 &&
+                              block.find_first_not_of("0123456789", 4) == std::string::npos;
+        if (!termName) {
+            // Other blocks may share the file (as in the original toolbox), but a term under a
+            // misspelled name would be dropped without a word.
+            std::string lowered = block.substr(0, 4);
+            for (char& c : lowered)
+                c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (lowered == "term" || top.second.get_child_optional("kind") ||
+                top.second.get_child_optional("weights"))
+                throw ct::Error("cost file '" + filename + "', block '" + block +
+                                "': looks like a cost term but is not named term<N> (term0, "
+                                "term1, ...)");
             continue;
+        }
         const ptree& t = top.second;
         const std::string where = "cost file '" + filename + "', block '" + block + "'";
         auto fail = [&](const std::string& key, const std::string& what) {

@@ -1,28 +1,10 @@
 #pragma once
 
 #include <sstream>
-#include <typeinfo>
 
 namespace ct {
 namespace optcon {
 namespace detail {
-
-//! The running policy on absolute time: u(x, t) = policy(x, t - t_policy).
-template <int N, int M>
-class TimeShiftedPolicy : public core::Controller<N, M, double> {
-public:
-    using PolicyT = core::StateFeedbackController<N, M>;
-    TimeShiftedPolicy(const PolicyT& policy, double tPolicy) : policy_(policy), t0_(tPolicy) {}
-    TimeShiftedPolicy* clone() const override { return new TimeShiftedPolicy(*this); }
-    void computeControl(const typename PolicyT::StateVectorT& x, const double& t,
-                        typename PolicyT::ControlVectorT& u) override {
-        policy_.computeControl(x, t - t0_, u);
-    }
-
-private:
-    PolicyT policy_;
-    double t0_;
-};
 
 inline double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -43,6 +25,11 @@ MPC<SOLVER>::MPC(const ProblemT& problem, const SettingsT& solverSettings,
     solver_ = std::make_unique<SOLVER>(problem_, solverSettings_);
     K_ = solver_->getNumStages();
     forwardSystem_ = typename ProblemT::SystemPtr(problem_.getNonlinearSystem()->clone());
+    // Made once: the delay compensation of a cycle only refills them.
+    forwardPolicy_ = std::make_shared<detail::TimeShiftedPolicy<STATE_DIM, CONTROL_DIM>>();
+    forwardSystem_->setController(forwardPolicy_);
+    forwardIntegrator_ = std::make_unique<core::Integrator<STATE_DIM>>(
+        forwardSystem_, mpcSettings_.stateForwardIntegratorType_);
     predictedState_ = problem_.getInitialState();
 }
 
@@ -132,9 +119,9 @@ void MPC<SOLVER>::prepareIteration(double t) {
         // A shift is whole stages within the horizon (a jump in t by more than that, however
         // large, rolls the held last values out instead of overflowing the stage index).
         const bool inPlace = warm && solverHoldsPolicy_ && sameStages &&
-                             !mpcSettings_.postTruncation_ &&
-                             typeid(handler) == typeid(PolicyHandlerT) && stages > 0.0 &&
-                             stages < double(K_) && std::abs(stages - std::round(stages)) < 1e-6;
+                             !mpcSettings_.postTruncation_ && handler.warmStartIsStageShift() &&
+                             stages > 0.0 && stages < double(K_) &&
+                             std::abs(stages - std::round(stages)) < 1e-6;
         solverHoldsPolicy_ = false;  // before the shift: a throw must not leave it set
         if (inPlace)
             shifted = solver_->shiftIterate(static_cast<int>(std::lround(stages)));
@@ -155,14 +142,10 @@ void MPC<SOLVER>::prepareIteration(double t) {
 }
 
 template <typename SOLVER>
-typename MPC<SOLVER>::StateVectorT MPC<SOLVER>::forwardIntegrate(const StateVectorT& x, double t,
-                                                                 double delay) {
+void MPC<SOLVER>::predictState(const StateVectorT& x, double t, double delay) {
+    predictedState_ = x;
     if (!(delay > 0.0) || !haveSolution_)
-        return x;
-    forwardSystem_->setController(
-        std::make_shared<detail::TimeShiftedPolicy<STATE_DIM, CONTROL_DIM>>(lastPolicy_, tPolicy_));
-    core::Integrator<STATE_DIM> integrator(forwardSystem_,
-                                           mpcSettings_.stateForwardIntegratorType_);
+        return;
     const double stepCount = std::ceil(delay / mpcSettings_.stateForwardIntegration_dt_);
     if (stepCount > double(kMaxForwardSteps))
         throw ct::Error("MPC: compensating a delay of " + std::to_string(delay) +
@@ -171,9 +154,8 @@ typename MPC<SOLVER>::StateVectorT MPC<SOLVER>::forwardIntegrate(const StateVect
                         std::to_string(stepCount) + " steps, more than " +
                         std::to_string(kMaxForwardSteps) + " per cycle");
     const int steps = std::max(1, int(stepCount));
-    StateVectorT y = x;
-    integrator.integrate_n_steps(y, t, steps, delay / steps);
-    return y;
+    forwardPolicy_->set(lastPolicy_, tPolicy_);
+    forwardIntegrator_->integrate_n_steps(predictedState_, t, steps, delay / steps);
 }
 
 template <typename SOLVER>
@@ -193,7 +175,7 @@ bool MPC<SOLVER>::finishIteration(const StateVectorT& x, double t, PolicyT& newP
     if (ok) {
         try {
             lastDelay_ = mpcSettings_.stateForwardIntegration_ ? delaySeconds() : 0.0;
-            predictedState_ = forwardIntegrate(x, t, lastDelay_);
+            predictState(x, t, lastDelay_);
             tStart = t + lastDelay_;
             solver_->changeInitialState(predictedState_);
             solver_->finishIteration();
@@ -252,7 +234,7 @@ bool MPC<SOLVER>::finishIteration(const StateVectorT& x, double t, PolicyT& newP
 template <typename SOLVER>
 std::string MPC<SOLVER>::mpcSummary() const {
     std::ostringstream os;
-    os << "MPC (" << toString(mpcSettings_.mpc_mode_) << ", horizon " << currentHorizon_ << " s, "
+    os << "MPC (" << toString(mpcSettings_.mpc_mode) << ", horizon " << currentHorizon_ << " s, "
        << K_ << " stages): " << timings_.summary() << "; warm starts shifted in place "
        << shiftedWarmStarts_ << "; solver failures " << failures_;
     if (!failureLog_.empty())

@@ -33,6 +33,29 @@ namespace optcon {
  * Usage: `MPC<NLOptConSolver<12, 4>> mpc(problem, solverSettings, mpcSettings);
  * mpc.setInitialGuess(guess); mpc.prepareIteration(t); mpc.finishIteration(x, t, policy, tp);`
  */
+namespace detail {
+//! The running policy on absolute time: u(x, t) = policy(x, t - t_policy).
+template <int N, int M>
+class TimeShiftedPolicy : public core::Controller<N, M, double> {
+public:
+    using PolicyT = core::StateFeedbackController<N, M>;
+    TimeShiftedPolicy* clone() const override { return new TimeShiftedPolicy(*this); }
+    //! Copies into the storage of the last policy of the same size (no allocation then).
+    void set(const PolicyT& policy, double tPolicy) {
+        policy_ = policy;
+        t0_ = tPolicy;
+    }
+    void computeControl(const typename PolicyT::StateVectorT& x, const double& t,
+                        typename PolicyT::ControlVectorT& u) override {
+        policy_.computeControl(x, t - t0_, u);
+    }
+
+private:
+    PolicyT policy_;
+    double t0_ = 0.0;
+};
+}  // namespace detail
+
 template <typename SOLVER>
 class MPC {
 public:
@@ -93,8 +116,8 @@ private:
     //! Forward integration steps per cycle past which the delay compensation is an error.
     static constexpr int kMaxForwardSteps = 100000;
     double delaySeconds() const;
-    //! x integrated from time t over `delay` under the running policy.
-    StateVectorT forwardIntegrate(const StateVectorT& x, double t, double delay);
+    //! predictedState_ = x integrated from time t over `delay` under the running policy.
+    void predictState(const StateVectorT& x, double t, double delay);
     bool policyIsFinite(const PolicyT& policy) const;
 
     ProblemT problem_;
@@ -103,6 +126,8 @@ private:
     std::shared_ptr<PolicyHandlerT> handler_;
     std::unique_ptr<SOLVER> solver_;
     typename ProblemT::SystemPtr forwardSystem_;
+    std::shared_ptr<detail::TimeShiftedPolicy<STATE_DIM, CONTROL_DIM>> forwardPolicy_;
+    std::unique_ptr<core::Integrator<STATE_DIM>> forwardIntegrator_;
     PolicyT initialGuess_, lastPolicy_;
     StateVectorT predictedState_;
     double T0_ = 0.0, t0_ = 0.0, tPolicy_ = 0.0, currentHorizon_ = 0.0, lastDelay_ = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
 #include <ct/core/common/Error.h>
 #include <ct/core/control/StateFeedbackController.h>
@@ -24,6 +25,14 @@ public:
     using PolicyT = core::StateFeedbackController<STATE_DIM, CONTROL_DIM>;
     virtual ~MpcPolicyHandler() = default;
     virtual MpcPolicyHandler* clone() const { return new MpcPolicyHandler(*this); }
+
+    /**
+     * True if, for a shift of whole stages, designWarmStartingPolicy returns the last policy
+     * moved by those stages: the MPC then shifts the solver's own iterate in place instead (no
+     * rollout of the overlap). Only this class says so by default; a derived handler whose warm
+     * start is that shift too may override this to return true.
+     */
+    virtual bool warmStartIsStageShift() const { return typeid(*this) == typeid(MpcPolicyHandler); }
 
     virtual PolicyT designWarmStartingPolicy(double shift, int K, double dt,
                                              const PolicyT& last) const {

@@ -34,7 +34,7 @@ std::string toString(MPC_MODE mode);
  * Usage: `mpc_settings s; s.load("mpc.info", "mpc"); MPC<Solver> mpc(problem, settings, s);`
  */
 struct mpc_settings {
-    MPC_MODE mpc_mode_ = CONSTANT_RECEDING_HORIZON;
+    MPC_MODE mpc_mode = CONSTANT_RECEDING_HORIZON;
     bool stateForwardIntegration_ = false;
     core::IntegrationType stateForwardIntegratorType_ = core::RK4;
     double stateForwardIntegration_dt_ = 0.001;  //!< s

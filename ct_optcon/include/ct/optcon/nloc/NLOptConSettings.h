@@ -65,6 +65,13 @@ struct LQOCSolverSettings {
  */
 struct NLOptConSettings {
     enum NLOCP_ALGORITHM { GNMS = 0, ILQR, NUM_TYPES };
+    //! Resource bounds that validate() enforces: a value past them would exhaust memory or run
+    //! for hours, so it is an error naming the key instead.
+    static constexpr int kMaxThreads = 256, kMaxIterations = 100000, kMaxSubsteps = 10000;
+    //! Stages (time horizon / dt) a solver accepts, and the bytes its per-stage workspaces may
+    //! take (about 12 (n + m)^2 doubles per stage).
+    static constexpr int kMaxStages = 1000000;
+    static constexpr double kMaxWorkspaceBytes = 16e9;
     /**
      * The LQ solver: GNRICCATI_SOLVER (unconstrained; a constrained problem takes the interior
      * point instead), or the interior point RiccatiIPMSolver under the original's name
@@ -78,6 +85,8 @@ struct NLOptConSettings {
     APPROXIMATION discretization = APPROXIMATION::FORWARD_EULER;
     bool useSensitivityIntegrator = false;  //!< exact A_k, B_k of the integrator map
     double dt = 0.001;                      //!< stage length
+    //! The number of stages of a time horizon T: round(T / dt) (the original's computeK).
+    int computeK(double T) const;
     int K_sim = 1;                          //!< integration substeps per stage
     int K_shot = 1;                         //!< stages per shot (GNMS(M))
     double epsilon = 1e-5;                  //!< Hessian regularisation of the LQ subproblem

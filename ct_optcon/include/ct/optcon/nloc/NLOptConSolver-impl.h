@@ -33,12 +33,28 @@ void NLOptConSolver<N, M>::configure(const NLOptConSettings& settings) {
 }
 
 template <int N, int M>
-int NLOptConSolver<N, M>::checkSettingsFit(double tf, const NLOptConSettings& s) {
-    const int K = static_cast<int>(std::lround(tf / s.dt));
+int NLOptConSolver<N, M>::checkSettingsFit(double tf, const NLOptConSettings& s) const {
+    const double stages = tf / s.dt;
+    if (!(stages < NLOptConSettings::kMaxStages + 0.5)) {  // before the cast to int
+        std::ostringstream os;
+        os << "NLOptConSolver: the time horizon " << tf << " over dt " << s.dt << " is " << stages
+           << " stages, more than " << NLOptConSettings::kMaxStages;
+        throw ct::Error(os.str());
+    }
+    const int K = static_cast<int>(std::lround(stages));
     if (K < 1 || std::abs(K * s.dt - tf) > 1e-9 * std::max(1.0, tf)) {
         std::ostringstream os;
         os << "NLOptConSolver: the time horizon " << tf << " is not a positive multiple of dt "
            << s.dt;
+        throw ct::Error(os.str());
+    }
+    const double n = problem_.stateDim(), m = problem_.controlDim();
+    const double bytes = 12.0 * 8.0 * (n + m) * (n + m) * (K + 1);
+    if (bytes > NLOptConSettings::kMaxWorkspaceBytes) {
+        std::ostringstream os;
+        os << "NLOptConSolver: " << K << " stages of " << n << " states and " << m
+           << " inputs would need about " << bytes / 1e9 << " GB of workspace, more than "
+           << NLOptConSettings::kMaxWorkspaceBytes / 1e9 << " GB (fewer stages: a larger dt)";
         throw ct::Error(os.str());
     }
     if (s.useSensitivityIntegrator) {

@@ -53,6 +53,7 @@ public:
     using ProblemT = ContinuousOptConProblem<STATE_DIM, CONTROL_DIM>;
     using SettingsT = NLOptConSettings;
     using PolicyT = core::StateFeedbackController<STATE_DIM, CONTROL_DIM>;
+    using Policy_t = PolicyT;  //!< the original toolbox's name
     using StateVectorT = Eigen::Matrix<double, STATE_DIM, 1>;
     using ControlVectorT = Eigen::Matrix<double, CONTROL_DIM, 1>;
     using StateMatrixT = Eigen::Matrix<double, STATE_DIM, STATE_DIM>;
@@ -167,7 +168,7 @@ private:
     void restart();
     void record();
     //! K = tf / dt, after checking that it is a positive integer and the integrator fits.
-    static int checkSettingsFit(double tf, const NLOptConSettings& settings);
+    int checkSettingsFit(double tf, const NLOptConSettings& settings) const;
 
     ProblemT problem_;
     NLOptConSettings settings_;

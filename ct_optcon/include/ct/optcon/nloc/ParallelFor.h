@@ -4,8 +4,11 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include <ct/core/common/Error.h>
 
 namespace ct {
 namespace optcon {
@@ -18,22 +21,23 @@ namespace optcon {
  */
 class ParallelFor {
 public:
+    //! Throws ct::Error (after joining the threads it started) if a thread cannot be started.
     explicit ParallelFor(int nThreads) : nThreads_(nThreads < 1 ? 1 : nThreads) {
-        for (int w = 1; w < nThreads_; ++w)
-            workers_.emplace_back([this, w] { workerLoop(w); });
+        workers_.reserve(static_cast<std::size_t>(nThreads_ - 1));
+        for (int w = 1; w < nThreads_; ++w) {
+            try {
+                workers_.emplace_back([this, w] { workerLoop(w); });
+            } catch (const std::exception& e) {
+                // A joinable std::thread left behind would call std::terminate.
+                stopAndJoin();
+                throw ct::Error("ParallelFor: cannot start worker thread " + std::to_string(w) +
+                                " of " + std::to_string(nThreads_ - 1) + ": " + e.what());
+            }
+        }
     }
     ParallelFor(const ParallelFor&) = delete;
     ParallelFor& operator=(const ParallelFor&) = delete;
-    ~ParallelFor() {
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            stop_ = true;
-            ++generation_;
-        }
-        wake_.notify_all();
-        for (auto& t : workers_)
-            t.join();
-    }
+    ~ParallelFor() { stopAndJoin(); }
 
     int size() const { return nThreads_; }
 
@@ -63,6 +67,16 @@ public:
     }
 
 private:
+    void stopAndJoin() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+            ++generation_;
+        }
+        wake_.notify_all();
+        for (auto& t : workers_)
+            t.join();
+    }
     void work(int w) {
         for (int i = next_.fetch_add(1); i < n_; i = next_.fetch_add(1)) {
             try {
