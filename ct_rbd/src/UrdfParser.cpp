@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -102,6 +103,7 @@ public:
             std::size_t next;                   // the next child joint to visit
         };
         std::vector<Pending> stack{{&root, 0, SpatialTransform<double>(), 0}};
+        reached_.insert(&root);
         visited_ = 1;
         while (!stack.empty()) {
             Pending& top = stack.back();
@@ -111,6 +113,10 @@ public:
             }
             const urdf::Joint& joint = *top.link->child_joints[top.next++];
             const auto child = findChild(*top.link, joint.child_link_name);
+            if (!reached_.insert(child.get()).second)
+                throw ct::Error(source_ + ": link '" + child->name +
+                                "' is reached twice, through " + "joint '" + joint.name +
+                                "' (a cycle of joints)");
             ++visited_;
             const SpatialTransform<double> placement =
                 transformOf(joint.parent_to_joint_origin_transform) * top.fromBody;
@@ -201,6 +207,7 @@ private:
     RigidBodyModel<double>& model_;
     const std::string& source_;
     int visited_ = 0;
+    std::set<const urdf::Link*> reached_;
 };
 
 // Counts `<link` elements, so that a document with a million links is refused before urdfdom
@@ -258,6 +265,17 @@ RigidBodyModel<double> parseUrdf(const std::string& xml, BaseType base, const st
     if (!urdf)
         throw ct::Error(source + " is not valid URDF" +
                         (handler.messages.empty() ? std::string() : ": " + handler.messages));
+    // urdfdom's links own their children, so the links of a cycle of joints would never be
+    // freed; nothing of the urdfdom model is needed after the build: unlink them on the way out.
+    struct Unlink {
+        urdf::ModelInterface& m;
+        ~Unlink() {
+            for (auto& entry : m.links_) {
+                entry.second->child_links.clear();
+                entry.second->child_joints.clear();
+            }
+        }
+    } unlink{*urdf};
     const urdf::LinkConstSharedPtr root = urdf->getRoot();
     if (!root)
         throw ct::Error(source + " has no root link");

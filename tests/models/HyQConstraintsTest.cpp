@@ -126,7 +126,7 @@ TEST(HyQFrictionCone, IsThePyramidOfTheFootForces) {
     EXPECT_EQ(outside, 0.0);
     EXPECT_GT(total, 0.0);
     EXPECT_THROW(HyQFrictionCone(0.0), ct::Error);
-    EXPECT_THROW(HyQFrictionCone(std::numeric_limits<double>::infinity()), ct::Error);
+    EXPECT_THROW(HyQFrictionCone{std::numeric_limits<double>::infinity()}, ct::Error);
 }
 
 TEST(HyQNmpc, ConstraintsComeFromTheSettingsAndTheUrdf) {

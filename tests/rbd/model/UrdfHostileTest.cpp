@@ -52,6 +52,17 @@ TEST(UrdfHostile, ACycleAwayFromTheRootNamesItsLinks) {
         << msg;
 }
 
+TEST(UrdfHostile, ALinkThatIsItsOwnChildIsACycle) {
+    // Found by fuzz_urdf: a fixed joint from a link to itself (it leaked the urdfdom model).
+    const std::string xml = "<robot name=\"r\">" + link("base") + link("arm") +
+                            joint("hinge", "revolute", "base", "arm") +
+                            joint("tool", "fixed", "arm", "arm") + "</robot>";
+    const std::string msg = messageOf(xml);
+    EXPECT_NE(msg.find("is reached twice, through joint 'tool' (a cycle of joints)"),
+              std::string::npos)
+        << msg;
+}
+
 TEST(UrdfHostile, LongChainsAreBuiltWithoutRecursionOrRefusedByTheirSize) {
     // 9000 links on fixed joints: one body, 9001 frames, built without a recursion per link.
     const auto model = RigidBodyModel<>::fromUrdfString(chain(9000, "fixed"), BaseType::Fixed);
@@ -96,9 +107,9 @@ TEST(UrdfHostile, DevicesAndFoldersAreNotReadAsFiles) {
 TEST(UrdfHostile, TwoThreadsParsingAtOnceEachGetTheirOwnMessages) {
     // urdfdom reports through console_bridge's one process-wide handler; each parse must still
     // quote its own error.
+    // (Not a cycle without a root: urdfdom itself leaks the links of one it refuses.)
     const std::string noRoot = "<robot name=\"a\">" + link("x") + link("y") +
-                               joint("p", "revolute", "x", "y") + joint("q", "revolute", "y", "x") +
-                               "</robot>";
+                               joint("p", "revolute", "nowhere", "y") + "</robot>";
     const std::string ghost =
         "<robot name=\"b\">" + link("base") + joint("h", "revolute", "base", "ghost") + "</robot>";
     const std::string noRootMessage = messageOf(noRoot), ghostMessage = messageOf(ghost);
