@@ -104,7 +104,6 @@ public:
         };
         std::vector<Pending> stack{{&root, 0, SpatialTransform<double>(), 0}};
         reached_.insert(&root);
-        visited_ = 1;
         while (!stack.empty()) {
             Pending& top = stack.back();
             if (top.next == top.link->child_joints.size()) {
@@ -117,7 +116,6 @@ public:
                 throw ct::Error(source_ + ": link '" + child->name +
                                 "' is reached twice, through " + "joint '" + joint.name +
                                 "' (a cycle of joints)");
-            ++visited_;
             const SpatialTransform<double> placement =
                 transformOf(joint.parent_to_joint_origin_transform) * top.fromBody;
             const int body = top.body;
@@ -129,7 +127,7 @@ public:
                 stack.push_back({child.get(), childBody, SpatialTransform<double>(), 0});
         }
     }
-    int visitedLinks() const { return visited_; }
+    int visitedLinks() const { return static_cast<int>(reached_.size()); }
 
 private:
     // Adds `child` on `joint` below `body`; returns the body that carries the child (`body` for a
@@ -206,7 +204,6 @@ private:
 
     RigidBodyModel<double>& model_;
     const std::string& source_;
-    int visited_ = 0;
     std::set<const urdf::Link*> reached_;
 };
 

@@ -82,18 +82,18 @@ public:
             close();
             throw ct::Error("JIT cache: '" + dir + "' is not a folder");
         }
+        const std::string quoted = "'" + dir + "'";
         std::string problem;
         if (st.st_uid != ::geteuid())
-            problem = "' belongs to another user; refusing to load code from it";
+            problem = quoted + " belongs to another user; refusing to load code from it";
         else if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0)
-            problem = "'; refusing to load code from it (chmod 700 it, or set CT_CACHE_DIR)";
+            problem = "others can write to " + quoted +
+                      "; refusing to load code from it (chmod 700 it, or set CT_CACHE_DIR)";
         else if ((st.st_mode & S_IWUSR) == 0 || ::faccessat(fd_, ".", W_OK, 0) != 0)
-            problem = "' is not writable";
+            problem = quoted + " is not writable";
         if (!problem.empty()) {
             close();
-            const bool others = problem[1] == ';';
-            throw ct::Error("JIT cache: " + std::string(others ? "others can write to '" : "'") +
-                            dir + problem);
+            throw ct::Error("JIT cache: " + problem);
         }
     }
     ~CacheDir() { close(); }
