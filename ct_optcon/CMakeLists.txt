@@ -7,6 +7,9 @@ ct_add_module(optcon
   src/constraint/Instantiations.cpp
   src/lq/RiccatiIPMSettings.cpp
   src/lq/SmallMatrixKernels.cpp
+  src/lq/kernels/Portable.cpp
+  src/lq/kernels/Avx2.cpp
+  src/lq/kernels/Avx512.cpp
   src/lqr/OrderedSchur.cpp
   src/mpc/MpcSettings.cpp
   src/mpc/MpcTimings.cpp

@@ -6,16 +6,18 @@
 // argument: 1 = the backward pass pipelined behind the linearisation (the default), 0 = after it
 // (the baseline; the same numbers, see MultiThreadTest). With the pipeline the phases overlap: the
 // linearisation time runs to its last stage, the LQ time is the rest of the backward pass. The
-// third: 1 = the Riccati pass on Eigen's products instead of the small-matrix kernels.
+// third: the Riccati pass's products, 0 Eigen's, 1 the AVX2 kernels, 2 the AVX-512 kernels, 3 Auto
+// (a path this CPU lacks is reported as skipped).
 //
 // HyQ: whole-body NMPC of the quadruped (36 states, 12 torques, soft contacts), K = 100 stages of
 // 5 ms (0.5 s), one GNMS iteration per cycle on AOT-generated dynamics and Jacobians, closed
 // against the templated model on a 10x finer step for 2.5 s (500 cycles; a 0.3 m/s sideways push
 // at 0.5 s). The MPC's stages are explicit Euler (the default; rk4:1 for RK4). One benchmark
 // iteration is the whole closed loop; the counters are the medians over its cycles.
-// eigen_products:1 runs the Riccati pass on Eigen's products instead of the small-matrix kernels
-// (the baseline in the same run). HyQ_MPC_K100/constrained_jump: the squat jump under torque and
-// joint limits and friction cones (below), against the unconstrained NMPC in the same run.
+// products: the Riccati pass on 0 Eigen's products (the baseline in the same run), 1 the AVX2
+// kernels, 2 the AVX-512 kernels, 3 Auto (the widest the CPU has). HyQ_MPC_K100/constrained_jump:
+// the squat jump under torque and joint limits and friction cones (below), against the
+// unconstrained NMPC in the same run.
 #include <benchmark/benchmark.h>
 #include <ct/models/HyQClosedLoop.h>
 #include <ct/optcon/mpc/MPC.h>
@@ -26,6 +28,24 @@
 using namespace ct::optcon;
 
 namespace {
+RiccatiProducts productsOf(int64_t arg) {
+    return arg == 0   ? RiccatiProducts::Eigen
+           : arg == 1 ? RiccatiProducts::Avx2Kernels
+           : arg == 2 ? RiccatiProducts::Avx512Kernels
+                      : RiccatiProducts::Auto;
+}
+
+// Skips the benchmark (true) where the CPU lacks the products asked for.
+bool skipUnsupported(benchmark::State& state, RiccatiProducts products) {
+    const bool unsupported = (products == RiccatiProducts::Avx2Kernels &&
+                              !smallkernels::supported(smallkernels::KernelIsa::Avx2)) ||
+                             (products == RiccatiProducts::Avx512Kernels &&
+                              !smallkernels::supported(smallkernels::KernelIsa::Avx512));
+    if (unsupported)
+        state.SkipWithError("this CPU does not run these kernels");
+    return unsupported;
+}
+
 void BM_QuadrotorMpcCycle(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(0));
     constexpr int K = 100;
@@ -36,9 +56,12 @@ void BM_QuadrotorMpcCycle(benchmark::State& state) {
     s.pipelineBackwardPass = state.range(1) != 0;
     MPC<NLOptConSolver<12, 4>> mpc(
         ct_test::quadrotorProblem<12, 4>(K * dt, "ct_bench_mpc_quadrotor"), s);
-    if (state.range(2) != 0) {
+    const RiccatiProducts products = productsOf(state.range(2));
+    if (skipUnsupported(state, products))
+        return;
+    if (products != RiccatiProducts::Auto) {
         auto riccati = std::make_shared<GNRiccatiSolver<12, 4>>();
-        riccati->setMatrixProducts(RiccatiProducts::Eigen);
+        riccati->setMatrixProducts(products);
         mpc.getSolver().setLQSolver(riccati);
     }
     mpc.setInitialGuess(ct_test::hoverGuess<12, 4>(K, dt));
@@ -79,13 +102,13 @@ void BM_QuadrotorMpcCycle(benchmark::State& state) {
 
 BENCHMARK(BM_QuadrotorMpcCycle)
     ->Name("Quadrotor_MPC_K100/GNMS_RTI")
-    ->ArgNames({"threads", "pipelined", "eigen_products"})
-    ->Args({1, 0, 1})
+    ->ArgNames({"threads", "pipelined", "products"})
     ->Args({1, 0, 0})
-    ->Args({2, 0, 1})
-    ->Args({2, 0, 0})
-    ->Args({2, 1, 1})
+    ->Args({1, 0, 1})
+    ->Args({1, 0, 2})
+    ->Args({2, 0, 3})
     ->Args({2, 1, 0})
+    ->Args({2, 1, 3})
     ->Iterations(500)
     ->Unit(benchmark::kMicrosecond);
 
@@ -104,8 +127,9 @@ void BM_HyQMpcClosedLoop(benchmark::State& state) {
     settings.nThreads = static_cast<int>(state.range(0));
     settings.pipelineBackwardPass = state.range(1) != 0;
     settings.integrator = state.range(2) != 0 ? ct::core::RK4 : ct::core::EULER;
-    if (state.range(3) != 0)
-        settings.riccatiProducts = RiccatiProducts::Eigen;
+    settings.riccatiProducts = productsOf(state.range(3));
+    if (skipUnsupported(state, settings.riccatiProducts))
+        return;
     const ct::models::HyQNmpc nmpc(settings);
     ct::models::HyQScenario scenario;
     scenario.duration = 2.5;
@@ -126,14 +150,16 @@ void BM_HyQMpcClosedLoop(benchmark::State& state) {
 
 BENCHMARK(BM_HyQMpcClosedLoop)
     ->Name("HyQ_MPC_K100/GNMS_RTI_closed_loop")
-    ->ArgNames({"threads", "pipelined", "rk4", "eigen_products"})
-    ->Args({1, 0, 0, 1})
+    ->ArgNames({"threads", "pipelined", "rk4", "products"})
     ->Args({1, 0, 0, 0})
-    ->Args({2, 0, 0, 0})
-    ->Args({2, 1, 0, 1})
+    ->Args({1, 0, 0, 1})
+    ->Args({1, 0, 0, 2})
+    ->Args({2, 0, 0, 3})
     ->Args({2, 1, 0, 0})
-    ->Args({1, 0, 1, 0})
-    ->Args({2, 1, 1, 0})
+    ->Args({2, 1, 0, 1})
+    ->Args({2, 1, 0, 2})
+    ->Args({1, 0, 1, 3})
+    ->Args({2, 1, 1, 3})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -1,7 +1,8 @@
 // The Riccati backward pass of GNRiccatiSolver: n = 36, m = 12 (the quadruped's sizes), time per
 // stage and achieved GFLOP/s (with Eigen's GEMM in the same build as the reference), and the time
-// against the horizon K (it must stay linear). The default stage products are the small-matrix
-// kernels where the CPU has AVX-512; the *_eigen_products rows are Eigen's, in the same run.
+// against the horizon K (it must stay linear). The paths: Eigen's products, the AVX2 + FMA and the
+// AVX-512 small-matrix kernels, each forced (RiccatiProducts), in the same run; Auto takes the
+// widest kernels the CPU has from n = 12 on. A path this CPU lacks is reported as skipped.
 #include <benchmark/benchmark.h>
 #include <ct/optcon/lq/GNRiccatiSolver.h>
 
@@ -41,9 +42,17 @@ template <int N, int M>
 void runBackwardPass(benchmark::State& state, int K, int n, int m, RiccatiProducts products) {
     auto p = makeProblem<N, M>(K, n, m);
     GNRiccatiSolver<N, M> solver;
-    solver.setMatrixProducts(products);
+    try {
+        solver.setMatrixProducts(products);
+    } catch (const ct::Error& e) {
+        state.SkipWithError(e.what());
+        return;
+    }
     solver.setProblem(p);
-    state.SetLabel(solver.usesSmallMatrixKernels() ? "small-matrix kernels" : "Eigen products");
+    state.SetLabel(solver.usesSmallMatrixKernels()
+                       ? std::string(smallkernels::isaName(solver.smallMatrixKernels().isa())) +
+                             " kernels"
+                       : std::string("Eigen products"));
     for (auto _ : state) {
         solver.solve();
         benchmark::DoNotOptimize(solver.get_lv()[0].data());
@@ -56,15 +65,24 @@ void runBackwardPass(benchmark::State& state, int K, int n, int m, RiccatiProduc
                                                   benchmark::Counter::kIsIterationInvariantRate);
 }
 
-template <int N, int M, RiccatiProducts PRODUCTS = RiccatiProducts::Auto>
-void BM_RiccatiBackward(benchmark::State& state) {
-    runBackwardPass<N, M>(state, static_cast<int>(state.range(0)), 36, 12, PRODUCTS);
+// The benchmark argument "path": 0 Eigen's products, 1 the AVX2 kernels, 2 the AVX-512 kernels,
+// 3 Auto.
+RiccatiProducts pathOf(int64_t arg) {
+    return arg == 0   ? RiccatiProducts::Eigen
+           : arg == 1 ? RiccatiProducts::Avx2Kernels
+           : arg == 2 ? RiccatiProducts::Avx512Kernels
+                      : RiccatiProducts::Auto;
 }
 
-// The quadrotor's sizes (n = 12, m = 4, where Auto starts to take the kernels): both products.
+template <int N, int M>
+void BM_RiccatiBackward(benchmark::State& state) {
+    runBackwardPass<N, M>(state, static_cast<int>(state.range(1)), 36, 12, pathOf(state.range(0)));
+}
+
+// The quadrotor's sizes (n = 12, m = 4, where Auto starts to take the kernels), K = 100.
+template <int N, int M>
 void BM_RiccatiQuadrotorSizes(benchmark::State& state) {
-    runBackwardPass<Eigen::Dynamic, Eigen::Dynamic>(
-        state, 100, 12, 4, state.range(0) != 0 ? RiccatiProducts::Eigen : RiccatiProducts::Auto);
+    runBackwardPass<N, M>(state, 100, 12, 4, pathOf(state.range(0)));
 }
 
 // The same-run reference for the achieved rate: Eigen's dense product C = A B of n x n matrices
@@ -83,19 +101,21 @@ void BM_ReferenceGemm(benchmark::State& state) {
         benchmark::Counter(2.0 * n * n * n * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// The small-matrix kernels (smallkernels, what the backward pass uses where the CPU has AVX-512) on
-// the same product, C = A B of n x n matrices.
+// The small-matrix kernels of one instruction set (second argument: 1 AVX2, 2 AVX-512) on the same
+// product, C = A B of n x n matrices.
 void BM_ReferenceSmallGemm(benchmark::State& state) {
-    if (!ct::optcon::smallkernels::available()) {
-        state.SkipWithError("no AVX-512 on this CPU");
+    const auto isa =
+        state.range(1) == 1 ? smallkernels::KernelIsa::Avx2 : smallkernels::KernelIsa::Avx512;
+    if (!smallkernels::supported(isa)) {
+        state.SkipWithError("this CPU does not run these kernels");
         return;
     }
+    const smallkernels::Kernels kernels(isa);
     const int n = static_cast<int>(state.range(0));
     const Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n), B = Eigen::MatrixXd::Random(n, n);
     Eigen::MatrixXd C(n, n);
     for (auto _ : state) {
-        ct::optcon::smallkernels::multiply(n, n, n, A.data(), n, B.data(), n, C.data(), n, false,
-                                           false);
+        kernels.multiply(n, n, n, A.data(), n, B.data(), n, C.data(), n, false, false);
         benchmark::DoNotOptimize(C.data());
         benchmark::ClobberMemory();
     }
@@ -145,24 +165,29 @@ void BM_ReferencePeak(benchmark::State& state) {
 
 BENCHMARK(BM_ReferencePeak)->Name("Reference/peak_fma_avx512");
 BENCHMARK(BM_ReferenceGemm)->Name("Reference/gemm")->Arg(36)->Arg(256);
-BENCHMARK(BM_ReferenceSmallGemm)->Name("Reference/smallgemm")->Arg(36)->Arg(256);
-BENCHMARK(BM_RiccatiBackward<36, 12>)->Name("Riccati_n36_m12/fixed")->Arg(100);
-BENCHMARK(BM_RiccatiBackward<36, 12, RiccatiProducts::Eigen>)
-    ->Name("Riccati_n36_m12/fixed_eigen_products")
-    ->Arg(100);
-BENCHMARK(BM_RiccatiBackward<Eigen::Dynamic, Eigen::Dynamic, RiccatiProducts::Eigen>)
-    ->Name("Riccati_n36_m12/dynamic_eigen_products")
-    ->Arg(100);
-BENCHMARK(BM_RiccatiQuadrotorSizes)
-    ->Name("Riccati_n12_m4/dynamic_K100")
-    ->ArgName("eigen_products")
-    ->Arg(0)
-    ->Arg(1);
+BENCHMARK(BM_ReferenceSmallGemm)
+    ->Name("Reference/smallgemm")
+    ->ArgNames({"n", "isa"})
+    ->ArgsProduct({{36, 256}, {1, 2}});
+BENCHMARK(BM_RiccatiBackward<36, 12>)
+    ->Name("Riccati_n36_m12/fixed")
+    ->ArgNames({"path", "K"})
+    ->ArgsProduct({{0, 1, 2}, {100}});
 BENCHMARK(BM_RiccatiBackward<Eigen::Dynamic, Eigen::Dynamic>)
     ->Name("Riccati_n36_m12/dynamic")
-    ->Arg(10)
-    ->Arg(100)
-    ->Arg(1000)
-    ->Arg(10000);
+    ->ArgNames({"path", "K"})
+    ->ArgsProduct({{0, 1, 2}, {100}});
+BENCHMARK(BM_RiccatiQuadrotorSizes<12, 4>)
+    ->Name("Riccati_n12_m4_K100/fixed")
+    ->ArgName("path")
+    ->DenseRange(0, 2);
+BENCHMARK(BM_RiccatiQuadrotorSizes<Eigen::Dynamic, Eigen::Dynamic>)
+    ->Name("Riccati_n12_m4_K100/dynamic")
+    ->ArgName("path")
+    ->DenseRange(0, 2);
+BENCHMARK(BM_RiccatiBackward<Eigen::Dynamic, Eigen::Dynamic>)
+    ->Name("Riccati_n36_m12/dynamic_auto")
+    ->ArgNames({"path", "K"})
+    ->ArgsProduct({{3}, {10, 100, 1000, 10000}});
 
 BENCHMARK_MAIN();

@@ -1,4 +1,5 @@
 set(CORE_TESTS
+  common/SmallProductsTest
   types/DiscreteArrayTest
   types/DiscreteTrajectoryTest
   types/TrajectoryCsvWriterTest

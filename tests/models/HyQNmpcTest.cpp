@@ -2,6 +2,8 @@
 // model on a finer step (stand through a sideways push; squat and rise; squat jump).
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <ct/models/HyQ.h>
 #include <ct/models/HyQClosedLoop.h>
 #include <ct/models/HyQGenerated.h>
@@ -68,7 +70,14 @@ TEST(HyQNmpc, SquatKeepsTheFeetWhereTheyStand) {
 }
 
 TEST(HyQNmpc, RiccatiProductsSettingReachesTheSolver) {
-    for (auto products : {ct::optcon::RiccatiProducts::Auto, ct::optcon::RiccatiProducts::Eigen}) {
+    using ct::optcon::RiccatiProducts;
+    namespace sk = ct::optcon::smallkernels;
+    std::vector<RiccatiProducts> paths{RiccatiProducts::Auto, RiccatiProducts::Eigen};
+    if (sk::supported(sk::KernelIsa::Avx2))
+        paths.push_back(RiccatiProducts::Avx2Kernels);
+    if (sk::supported(sk::KernelIsa::Avx512))
+        paths.push_back(RiccatiProducts::Avx512Kernels);
+    for (auto products : paths) {
         HyQNmpcSettings settings;
         settings.riccatiProducts = products;
         const HyQNmpc nmpc(settings);
@@ -77,9 +86,14 @@ TEST(HyQNmpc, RiccatiProductsSettingReachesTheSolver) {
             dynamic_cast<const ct::optcon::GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>*>(
                 mpc->getSolver().getLQSolver().get());
         ASSERT_NE(riccati, nullptr);
-        EXPECT_EQ(
-            riccati->usesSmallMatrixKernels(),
-            products == ct::optcon::RiccatiProducts::Auto && ct::optcon::smallkernels::available());
+        EXPECT_EQ(riccati->usesSmallMatrixKernels(), products == RiccatiProducts::Auto
+                                                         ? sk::available()
+                                                         : products != RiccatiProducts::Eigen);
+        if (products == RiccatiProducts::Avx2Kernels) {
+            EXPECT_EQ(riccati->smallMatrixKernels().isa(), sk::KernelIsa::Avx2);
+        } else if (products == RiccatiProducts::Avx512Kernels) {
+            EXPECT_EQ(riccati->smallMatrixKernels().isa(), sk::KernelIsa::Avx512);
+        }
     }
 }
 

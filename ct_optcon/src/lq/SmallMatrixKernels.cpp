@@ -1,328 +1,134 @@
-// Register-blocked products for the Riccati stage. Only the kernels below carry the AVX-512 target
-// attribute (the headers are compiled for the build's target), so no inline function compiled for
-// AVX-512 can be picked by the linker for code that runs on other CPUs.
+// The one place that picks the small-matrix kernels' backend: by the CPU, capped by
+// CT_SMALL_KERNELS, or as asked for. The backends themselves are in kernels/, one per file.
 #include <ct/core/common/Error.h>
 #include <ct/optcon/lq/SmallMatrixKernels.h>
 
-#include <cmath>
-
-#include <array>
-#include <cstddef>
+#include <cstdlib>
+#include <cstring>
 #include <string>
-#include <utility>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#define CT_SMALLKERNELS_AVX512 1
-#include <immintrin.h>
-#else
-#define CT_SMALLKERNELS_AVX512 0
-#endif
+#include "kernels/Backend.h"
 
 namespace ct {
 namespace optcon {
 namespace smallkernels {
 
 namespace {
-void transposeScalar(int rows, int cols, const double* src, int lds, double* dst, int ldd) {
-    for (int j = 0; j < cols; ++j)
-        for (int i = 0; i < rows; ++i)
-            dst[j + static_cast<long>(i) * ldd] = src[i + static_cast<long>(j) * lds];
-}
-
-void mirrorLowerTriangleScalar(int n, double* S, int ld) {
-    for (int c = 1; c < n; ++c)
-        for (int r = 0; r < c; ++r)
-            S[r + static_cast<long>(c) * ld] = S[c + static_cast<long>(r) * ld];
-}
-
-// The inverse by the sweep operator (Goodnight 1979), which for a symmetric positive-definite H
-// takes H to -H^-1 in m rank-one steps: with d = A(k,k), A(i,j) -= A(i,k) A(k,j) / d off row and
-// column k, then A(i,k) /= d, A(k,j) /= d and A(k,k) = -1/d. Its pivots d are those of H's LDL'
-// factorisation, so H is positive definite exactly when every one is positive. Each step updates
-// whole columns, padded to a multiple of 8 rows with zeros (they stay zero), so every inner loop is
-// one clean SIMD loop for whichever target the caller is compiled for.
-inline __attribute__((always_inline)) bool invertPositiveDefiniteImpl(int m, const double* H,
-                                                                      long ldh, double scale,
-                                                                      double* Inv, long ldi,
-                                                                      double* work) {
-    const int mp = (m + 7) / 8 * 8;
-    double* W = work;
-    double* c = work + static_cast<long>(mp) * m;
-    for (int j = 0; j < m; ++j)
-        for (int i = 0; i < mp; ++i)
-            W[i + j * mp] = i >= m ? 0.0 : i >= j ? H[i + j * ldh] : H[j + i * ldh];
-    for (int k = 0; k < m; ++k) {
-        double* wk = W + k * mp;
-        for (int i = 0; i < mp; ++i)
-            c[i] = wk[i];
-        const double d = c[k];
-        if (!(d > 0.0) || !std::isfinite(d))
-            return false;
-        const double id = 1.0 / d;
-        for (int j = 0; j < m; ++j) {
-            if (j == k)
-                continue;
-            double* wj = W + j * mp;
-            const double f = wj[k] * id;
-            for (int i = 0; i < mp; ++i)
-                wj[i] -= f * c[i];
-            wj[k] = f;
-        }
-        for (int i = 0; i < mp; ++i)
-            wk[i] = c[i] * id;
-        wk[k] = -id;
+const detail::Backend* backendOf(KernelIsa isa) {
+    switch (isa) {
+        case KernelIsa::Portable:
+            return &detail::portableBackend();
+#if CT_SMALLKERNELS_X86
+        case KernelIsa::Avx2:
+            return &detail::avx2Backend();
+        case KernelIsa::Avx512:
+            return &detail::avx512Backend();
+#else
+        default:
+            return nullptr;
+#endif
     }
-    for (int j = 0; j < m; ++j)
-        for (int i = 0; i < m; ++i)
-            Inv[i + j * ldi] = -scale * W[i + j * mp];
-    return true;
-}
-}  // namespace
-
-#if CT_SMALLKERNELS_AVX512
-namespace {
-
-// C(0:8NV, 0:NC) = Z + X(0:8NV, :) Y(:, 0:NC) (Z = 0 if null; it may be C itself): NV x NC
-// accumulators stay in registers for the whole
-// depth; per depth step NV vector loads of X's column and NC broadcasts of Y's row. The last
-// vector of each column is masked (rows not a multiple of 8): no load or store beyond the matrix.
-template <int NV, int NC>
-__attribute__((target("avx512f,fma"))) void microKernel(int depth, const double* X, long ldx,
-                                                        const double* Y, long ldy, const double* Z,
-                                                        long ldz, double* C, long ldc,
-                                                        __mmask8 last) {
-    __m512d acc[NV][NC];
-#pragma GCC unroll 16
-    for (int j = 0; j < NC; ++j) {
-#pragma GCC unroll 16
-        for (int v = 0; v < NV; ++v) {
-            if (!Z)
-                acc[v][j] = _mm512_setzero_pd();
-            else if (v + 1 < NV)
-                acc[v][j] = _mm512_loadu_pd(Z + j * ldz + 8 * v);
-            else
-                acc[v][j] = _mm512_maskz_loadu_pd(last, Z + j * ldz + 8 * v);
-        }
-    }
-    for (int p = 0; p < depth; ++p) {
-        const double* x = X + p * ldx;
-        __m512d xv[NV];
-#pragma GCC unroll 16
-        for (int v = 0; v + 1 < NV; ++v)
-            xv[v] = _mm512_loadu_pd(x + 8 * v);
-        xv[NV - 1] = _mm512_maskz_loadu_pd(last, x + 8 * (NV - 1));
-        // Keep the column in registers: with -march=native GCC folds the loads into the NC FMAs
-        // that use them, which loads each vector NC times and halves the rate (load-bound, with
-        // half the columns crossing cache lines at n = 36).
-#pragma GCC unroll 16
-        for (int v = 0; v < NV; ++v)
-            __asm__("" : "+v"(xv[v]));
-#pragma GCC unroll 16
-        for (int j = 0; j < NC; ++j) {
-            const __m512d y = _mm512_set1_pd(Y[p + j * ldy]);
-#pragma GCC unroll 16
-            for (int v = 0; v < NV; ++v)
-                acc[v][j] = _mm512_fmadd_pd(xv[v], y, acc[v][j]);
-        }
-    }
-#pragma GCC unroll 16
-    for (int j = 0; j < NC; ++j) {
-#pragma GCC unroll 16
-        for (int v = 0; v + 1 < NV; ++v)
-            _mm512_storeu_pd(C + j * ldc + 8 * v, acc[v][j]);
-        _mm512_mask_storeu_pd(C + j * ldc + 8 * (NV - 1), last, acc[NV - 1][j]);
-    }
+    return nullptr;
 }
 
-// Dst(0:bc, 0:br) = Src(0:br, 0:bc)' for one block of at most 8 x 8: eight masked column loads,
-// the 8 x 8 transpose in registers (pairs, then 128- and 256-bit lanes), masked stores.
-// With diagonal (a block on the diagonal transposed onto itself), only the entries above its
-// diagonal are stored: that mirrors the lower triangle into the upper one.
-__attribute__((target("avx512f"))) void transposeBlock(int br, int bc, const double* src, long lds,
-                                                       double* dst, long ldd, bool diagonal) {
-    const __mmask8 rowMask = static_cast<__mmask8>((1u << br) - 1u);
-    const __mmask8 colMask = static_cast<__mmask8>((1u << bc) - 1u);
-    __m512d r[8];
-    for (int j = 0; j < 8; ++j)
-        r[j] = j < bc ? _mm512_maskz_loadu_pd(rowMask, src + j * lds) : _mm512_setzero_pd();
-    // Two-source permutes throughout (GCC 12 warns falsely inside its unpack intrinsics).
-    const __m512i evens = _mm512_set_epi64(14, 6, 12, 4, 10, 2, 8, 0);
-    const __m512i odds = _mm512_set_epi64(15, 7, 13, 5, 11, 3, 9, 1);
-    __m512d t[8];
-    for (int j = 0; j < 8; j += 2) {
-        t[j] = _mm512_permutex2var_pd(r[j], evens, r[j + 1]);
-        t[j + 1] = _mm512_permutex2var_pd(r[j], odds, r[j + 1]);
-    }
-    const __m512i pairLo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
-    const __m512i pairHi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
-    const __m512i halfLo = _mm512_set_epi64(11, 10, 9, 8, 3, 2, 1, 0);
-    const __m512i halfHi = _mm512_set_epi64(15, 14, 13, 12, 7, 6, 5, 4);
-    // u[0..3]: rows 0-3 of elements {0,4}, {2,6}, {1,5}, {3,7}; u[4..7] the same for rows 4-7.
-    __m512d u[8];
-    for (int h = 0; h < 8; h += 4) {
-        u[h] = _mm512_permutex2var_pd(t[h], pairLo, t[h + 2]);
-        u[h + 1] = _mm512_permutex2var_pd(t[h], pairHi, t[h + 2]);
-        u[h + 2] = _mm512_permutex2var_pd(t[h + 1], pairLo, t[h + 3]);
-        u[h + 3] = _mm512_permutex2var_pd(t[h + 1], pairHi, t[h + 3]);
-    }
-    static constexpr int kElement[4][2] = {{0, 4}, {2, 6}, {1, 5}, {3, 7}};
-    for (int q = 0; q < 4; ++q) {
-        const __m512d lo = _mm512_permutex2var_pd(u[q], halfLo, u[q + 4]);
-        const __m512d hi = _mm512_permutex2var_pd(u[q], halfHi, u[q + 4]);
-        const int e0 = kElement[q][0], e1 = kElement[q][1];
-        if (e0 < br)
-            _mm512_mask_storeu_pd(dst + e0 * ldd, diagonal ? colMask & ((1u << e0) - 1u) : colMask,
-                                  lo);
-        if (e1 < br)
-            _mm512_mask_storeu_pd(dst + e1 * ldd, diagonal ? colMask & ((1u << e1) - 1u) : colMask,
-                                  hi);
-    }
+bool cpuRuns(KernelIsa isa) {
+#if CT_SMALLKERNELS_X86
+    // Checked once: the answer does not change while the process runs.
+    static const bool avx2 =
+        __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
+    static const bool avx512 = __builtin_cpu_supports("avx512f") != 0;
+    return isa == KernelIsa::Portable || (isa == KernelIsa::Avx2 && avx2) ||
+           (isa == KernelIsa::Avx512 && avx512);
+#else
+    return isa == KernelIsa::Portable;
+#endif
 }
 
-__attribute__((target("avx512f,fma"))) bool invertPositiveDefiniteAvx512(int m, const double* H,
-                                                                         long ldh, double scale,
-                                                                         double* Inv, long ldi,
-                                                                         double* work) {
-    return invertPositiveDefiniteImpl(m, H, ldh, scale, Inv, ldi, work);
-}
-
-using Kernel = void (*)(int, const double*, long, const double*, long, const double*, long, double*,
-                        long, __mmask8);
-
-// Register blocking: NV vectors (8 rows each) by NC columns of accumulators, plus NV column
-// vectors and one broadcast, within the 32 vector registers. Panels of up to 5 vectors (40 rows)
-// take blocks of 4 columns; panels of 1 or 2 vectors (the m rows of H, G and L) take 8, so that
-// a short panel still has enough independent accumulators and loads per FMA.
-constexpr int kMaxVectors = 5;
-constexpr int kColumns = 4;
-constexpr int kColumnsShortPanel = 8;
-
-template <int NV, int... NC>
-constexpr std::array<Kernel, sizeof...(NC)> kernelRow(std::integer_sequence<int, NC...>) {
-    return {&microKernel<NV, NC + 1>...};
-}
-
-constexpr std::array<Kernel, kColumnsShortPanel> kShortKernels[2] = {
-    kernelRow<1>(std::make_integer_sequence<int, kColumnsShortPanel>()),
-    kernelRow<2>(std::make_integer_sequence<int, kColumnsShortPanel>())};
-constexpr std::array<Kernel, kColumns> kKernels[3] = {
-    kernelRow<3>(std::make_integer_sequence<int, kColumns>()),
-    kernelRow<4>(std::make_integer_sequence<int, kColumns>()),
-    kernelRow<5>(std::make_integer_sequence<int, kColumns>())};
-
-Kernel pick(int nv, int nc) {
-    return nv <= 2 ? kShortKernels[nv - 1][static_cast<std::size_t>(nc - 1)]
-                   : kKernels[nv - 3][static_cast<std::size_t>(nc - 1)];
-}
-
-bool cpuHasAvx512() {
-    static const bool has = __builtin_cpu_supports("avx512f") != 0;
-    return has;
-}
-
-}  // namespace
-
-bool available() {
-    return cpuHasAvx512();
-}
-
-void multiplyAdd(int rows, int cols, int depth, const double* X, int ldx, const double* Y, int ldy,
-                 const double* Z, int ldz, double* C, int ldc, bool lowerTriangleOnly) {
-    if (!cpuHasAvx512())
-        throw ct::Error(
-            "smallkernels::multiply: this CPU has no AVX-512 (check available() first)");
+void checkDimensions(int rows, int cols, int depth) {
     if (rows < 0 || cols < 0 || depth < 0)
         throw ct::Error("smallkernels::multiply: negative dimension (" + std::to_string(rows) +
                         " x " + std::to_string(depth) + " times " + std::to_string(depth) + " x " +
                         std::to_string(cols) + ")");
-    if (rows == 0 || cols == 0)
-        return;
-    // A single short panel (up to 16 rows) takes wide column blocks; the lower-triangle mode keeps
-    // blocks of 4 so that its panels can start close to the diagonal.
-    const int width = rows <= 16 && !lowerTriangleOnly ? kColumnsShortPanel : kColumns;
-    for (int j0 = 0; j0 < cols; j0 += width) {
-        const int nc = cols - j0 < width ? cols - j0 : width;
-        // Lower triangle: the panels start at the 8-row boundary at or above the block's diagonal.
-        int r0 = lowerTriangleOnly ? (j0 / 8) * 8 : 0;
-        while (r0 < rows) {
-            const int remaining = rows - r0;
-            // Panels of 32 rows while more than 40 remain, then the rest in one panel.
-            const int panel = remaining > 8 * kMaxVectors ? 32 : remaining;
-            const int nv = (panel + 7) / 8;
-            const int tail = panel - 8 * (nv - 1);
-            const __mmask8 last = static_cast<__mmask8>((1u << tail) - 1u);
-            const long yOffset = static_cast<long>(j0) * ldy;
-            const double* z = Z ? Z + r0 + static_cast<long>(j0) * ldz : nullptr;
-            pick(nv, nc)(depth, X + r0, ldx, Y + yOffset, ldy, z, ldz,
-                         C + r0 + static_cast<long>(j0) * ldc, ldc, last);
-            r0 += panel;
-        }
+}
+}  // namespace
+
+const char* isaName(KernelIsa isa) {
+    switch (isa) {
+        case KernelIsa::Portable:
+            return "portable";
+        case KernelIsa::Avx2:
+            return "avx2";
+        case KernelIsa::Avx512:
+            return "avx512";
     }
+    return "unknown";
 }
 
-void transpose(int rows, int cols, const double* src, int lds, double* dst, int ldd) {
-    if (!cpuHasAvx512()) {
-        transposeScalar(rows, cols, src, lds, dst, ldd);
-        return;
-    }
-    for (int c0 = 0; c0 < cols; c0 += 8)
-        for (int r0 = 0; r0 < rows; r0 += 8)
-            transposeBlock(rows - r0 < 8 ? rows - r0 : 8, cols - c0 < 8 ? cols - c0 : 8,
-                           src + r0 + static_cast<long>(c0) * lds, lds,
-                           dst + c0 + static_cast<long>(r0) * ldd, ldd, false);
+bool supported(KernelIsa isa) {
+    return backendOf(isa) != nullptr && cpuRuns(isa);
 }
 
-void mirrorLowerTriangle(int n, double* S, int ld) {
-    if (!cpuHasAvx512()) {
-        mirrorLowerTriangleScalar(n, S, ld);
-        return;
+KernelIsa defaultIsa() {
+    KernelIsa cap = KernelIsa::Avx512;
+    if (const char* value = std::getenv("CT_SMALL_KERNELS")) {
+        if (std::strcmp(value, "avx2") == 0)
+            cap = KernelIsa::Avx2;
+        else if (std::strcmp(value, "portable") == 0 || std::strcmp(value, "off") == 0)
+            cap = KernelIsa::Portable;
+        else if (std::strcmp(value, "avx512") != 0 && std::strcmp(value, "auto") != 0 &&
+                 value[0] != '\0')
+            throw ct::Error("CT_SMALL_KERNELS is \"" + std::string(value) +
+                            "\"; expected auto, avx512, avx2, portable or off");
     }
-    for (int c0 = 0; c0 < n; c0 += 8)
-        for (int r0 = c0; r0 < n; r0 += 8)
-            transposeBlock(n - r0 < 8 ? n - r0 : 8, n - c0 < 8 ? n - c0 : 8,
-                           S + r0 + static_cast<long>(c0) * ld, ld,
-                           S + c0 + static_cast<long>(r0) * ld, ld, r0 == c0);
+    for (KernelIsa isa : {KernelIsa::Avx512, KernelIsa::Avx2})
+        if (static_cast<int>(isa) <= static_cast<int>(cap) && supported(isa))
+            return isa;
+    return KernelIsa::Portable;
 }
-
-#else
 
 bool available() {
-    return false;
+    return defaultIsa() != KernelIsa::Portable;
 }
 
-void transpose(int rows, int cols, const double* src, int lds, double* dst, int ldd) {
-    transposeScalar(rows, cols, src, lds, dst, ldd);
+Kernels::Kernels() : Kernels(defaultIsa()) {}
+
+Kernels::Kernels(KernelIsa isa) : isa_(isa), backend_(backendOf(isa)) {
+    if (!supported(isa))
+        throw ct::Error(std::string("smallkernels::Kernels: the ") + isaName(isa) +
+                        " kernels are not " +
+                        (backend_ ? "run by this CPU" : "built into this library (not x86-64)") +
+                        "; check smallkernels::supported() first");
 }
 
-void mirrorLowerTriangle(int n, double* S, int ld) {
-    mirrorLowerTriangleScalar(n, S, ld);
-}
-
-void multiplyAdd(int, int, int, const double*, int, const double*, int, const double*, int, double*,
-                 int, bool) {
-    throw ct::Error(
-        "smallkernels::multiply: built without the AVX-512 kernels (check available())");
-}
-
-#endif
-
-void multiply(int rows, int cols, int depth, const double* X, int ldx, const double* Y, int ldy,
-              double* C, int ldc, bool accumulate, bool lowerTriangleOnly) {
+void Kernels::multiply(int rows, int cols, int depth, const double* X, int ldx, const double* Y,
+                       int ldy, double* C, int ldc, bool accumulate, bool lowerTriangleOnly) const {
     multiplyAdd(rows, cols, depth, X, ldx, Y, ldy, accumulate ? C : nullptr, ldc, C, ldc,
                 lowerTriangleOnly);
 }
 
-int invertWorkSize(int m) {
-    return (m + 7) / 8 * 8 * (m + 1);
+void Kernels::multiplyAdd(int rows, int cols, int depth, const double* X, int ldx, const double* Y,
+                          int ldy, const double* Z, int ldz, double* C, int ldc,
+                          bool lowerTriangleOnly) const {
+    checkDimensions(rows, cols, depth);
+    backend_->multiplyAdd(rows, cols, depth, X, ldx, Y, ldy, Z, ldz, C, ldc, lowerTriangleOnly);
 }
 
-bool invertPositiveDefinite(int m, const double* H, int ldh, double scale, double* Inv, int ldi,
-                            double* work) {
-#if CT_SMALLKERNELS_AVX512
-    if (cpuHasAvx512())
-        return invertPositiveDefiniteAvx512(m, H, ldh, scale, Inv, ldi, work);
-#endif
-    return invertPositiveDefiniteImpl(m, H, ldh, scale, Inv, ldi, work);
+void Kernels::transpose(int rows, int cols, const double* src, int lds, double* dst,
+                        int ldd) const {
+    backend_->transpose(rows, cols, src, lds, dst, ldd);
+}
+
+void Kernels::mirrorLowerTriangle(int n, double* S, int ld) const {
+    backend_->mirrorLowerTriangle(n, S, ld);
+}
+
+bool Kernels::invertPositiveDefinite(int m, const double* H, int ldh, double scale, double* Inv,
+                                     int ldi, double* work) const {
+    return backend_->invertPositiveDefinite(m, H, ldh, scale, Inv, ldi, work);
+}
+
+int invertWorkSize(int m) {
+    return (m + 7) / 8 * 8 * (m + 1);
 }
 
 }  // namespace smallkernels

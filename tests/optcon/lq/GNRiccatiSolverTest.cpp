@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <ct/optcon/lq/GNRiccatiSolver.h>
+#include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "DenseKKT.h"
 #include "RandomLQ.h"
@@ -126,14 +129,34 @@ void expectTextbookRecursion(const LQOCProblem<N, M>& p, const RiccatiRegulariza
     }
 }
 
-// The three regularisation cases: none, a fixed shift (L'HL no longer cancels against L'G), and an
-// eigenvalue floor on a problem with a direction of negative curvature for it to lift.
+// The stage products this CPU runs: Eigen's, and the kernels of every instruction set it has
+// (forced one by one, whatever Auto or CT_SMALL_KERNELS would pick).
+std::vector<RiccatiProducts> everyProductPath() {
+    std::vector<RiccatiProducts> paths{RiccatiProducts::Eigen};
+    if (smallkernels::supported(smallkernels::KernelIsa::Avx2))
+        paths.push_back(RiccatiProducts::Avx2Kernels);
+    if (smallkernels::supported(smallkernels::KernelIsa::Avx512))
+        paths.push_back(RiccatiProducts::Avx512Kernels);
+    return paths;
+}
+
+const char* pathName(RiccatiProducts products) {
+    return products == RiccatiProducts::Eigen         ? "eigen"
+           : products == RiccatiProducts::Avx2Kernels ? "avx2"
+                                                      : "avx512";
+}
+
+// The four regularisation cases: none, a fixed shift (L'HL no longer cancels against L'G), an
+// eigenvalue floor below every eigenvalue (the Cholesky test passes, H is kept), and a floor on a
+// problem with a direction of negative curvature for it to lift.
 template <int N, int M>
 void expectRegularisedBranchesFollowTheRecursion(int n, int m, RiccatiProducts products) {
-    RiccatiRegularization none, shift, floor;
+    RiccatiRegularization none, shift, floor, lowFloor;
     shift.epsilon = 0.7;
     floor.fixedHessianCorrection = false;
     floor.epsilon = 0.5;
+    lowFloor.fixedHessianCorrection = false;
+    lowFloor.epsilon = 1e-8;
     auto definite = randomProblem<N, M>(10, n, m, 11u);
     auto indefinite = randomProblem<N, M>(3, n, m, 11u);
     {
@@ -143,16 +166,26 @@ void expectRegularisedBranchesFollowTheRecursion(int n, int m, RiccatiProducts p
         R(1, 1) -= (R + B.transpose() * indefinite->Q_[3] * B)(1, 1) + 1.0;
     }
     const std::pair<std::shared_ptr<LQOCProblem<N, M>>, RiccatiRegularization> cases[] = {
-        {definite, none}, {definite, shift}, {indefinite, floor}};
+        {definite, none}, {definite, shift}, {definite, lowFloor}, {indefinite, floor}};
     for (const auto& [problem, reg] : cases) {
+        SCOPED_TRACE(std::string(pathName(products)) + " at n = " + std::to_string(n) +
+                     ", epsilon = " + std::to_string(reg.epsilon));
         GNRiccatiSolver<N, M> solver(reg);
         solver.setMatrixProducts(products);
         solver.setProblem(problem);
-        EXPECT_EQ(solver.usesSmallMatrixKernels(), products == RiccatiProducts::SmallMatrixKernels);
+        EXPECT_EQ(solver.usesSmallMatrixKernels(), products != RiccatiProducts::Eigen);
+        if (products == RiccatiProducts::Avx2Kernels) {
+            EXPECT_EQ(solver.smallMatrixKernels().isa(), smallkernels::KernelIsa::Avx2);
+        } else if (products == RiccatiProducts::Avx512Kernels) {
+            EXPECT_EQ(solver.smallMatrixKernels().isa(), smallkernels::KernelIsa::Avx512);
+        }
         solver.solve();
         expectTextbookRecursion(*problem, reg, solver);
-        if (!reg.fixedHessianCorrection) {
+        if (!reg.fixedHessianCorrection && problem == indefinite) {
             EXPECT_LT(solver.getSmallestEigenvalue(), 0.0);  // the floor had work to do
+        } else if (!reg.fixedHessianCorrection) {
+            // Every H passed the Cholesky test: none was decomposed.
+            EXPECT_EQ(solver.getSmallestEigenvalue(), std::numeric_limits<double>::infinity());
         }
     }
 }
@@ -164,23 +197,48 @@ TEST(GNRiccatiSolver, RegularisedBranchesFollowTheTextbookRecursion) {
         13, 5, RiccatiProducts::Eigen);
 }
 
-// The AVX-512 small-matrix kernels (where the CPU has them): the same recursion at the quadruped's
-// sizes (n = 36, m = 12: full 8-row panels plus a masked tail), at sizes that are not multiples of
-// 8, and above 40 rows (more than one row panel).
+// The small-matrix kernels of every instruction set this CPU runs (AVX2 and AVX-512 on an AVX-512
+// machine): the same recursion at the quadruped's sizes (n = 36, m = 12: full panels plus a tail
+// for both vector widths), at sizes that are not multiples of 4 or 8, and above 40 rows (more
+// than one row panel for both).
 TEST(GNRiccatiSolver, SmallMatrixKernelsFollowTheTextbookRecursion) {
-    if (!smallkernels::available())
-        GTEST_SKIP() << "no AVX-512 on this CPU";
-    expectRegularisedBranchesFollowTheRecursion<5, 2>(5, 2, RiccatiProducts::SmallMatrixKernels);
-    expectRegularisedBranchesFollowTheRecursion<36, 12>(36, 12,
-                                                        RiccatiProducts::SmallMatrixKernels);
-    for (const auto& [n, m] : {std::pair<int, int>{13, 5}, {45, 9}})
-        expectRegularisedBranchesFollowTheRecursion<Eigen::Dynamic, Eigen::Dynamic>(
-            n, m, RiccatiProducts::SmallMatrixKernels);
+    const auto paths = everyProductPath();
+    if (paths.size() == 1)
+        GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU";
+    for (RiccatiProducts products : paths) {
+        if (products == RiccatiProducts::Eigen)
+            continue;
+        expectRegularisedBranchesFollowTheRecursion<5, 2>(5, 2, products);
+        for (const auto& [n, m] : {std::pair<int, int>{13, 5}, {36, 12}, {45, 9}})
+            expectRegularisedBranchesFollowTheRecursion<Eigen::Dynamic, Eigen::Dynamic>(n, m,
+                                                                                        products);
+    }
+}
+
+TEST(GNRiccatiSolver, RecordingTheSmallestEigenvalueMakesItExact) {
+    auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(6, 7, 3, 21u);
+    RiccatiRegularization reg;
+    reg.fixedHessianCorrection = false;
+    reg.epsilon = 1e-8;
+    reg.recordSmallestEigenvalue = true;
+    GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> solver(reg);
+    solver.setProblem(p);
+    solver.solve();
+    // The smallest eigenvalue of every stage's H = R + B'S_{k+1}B, from the solver's own S.
+    double smallest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 6; ++k) {
+        const Eigen::MatrixXd H =
+            p->R_[k] + p->B_[k].transpose() * solver.getCostToGoHessians()[k + 1] * p->B_[k];
+        smallest = std::min(
+            smallest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff());
+    }
+    EXPECT_GT(smallest, 1e-8);
+    EXPECT_NEAR(solver.getSmallestEigenvalue(), smallest, 1e-12 * (1.0 + smallest));
 }
 
 TEST(GNRiccatiSolver, SmallMatrixKernelsEqualEigenAndDenseKKT) {
     if (!smallkernels::available())
-        GTEST_SKIP() << "no AVX-512 on this CPU";
+        GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU (or CT_SMALL_KERNELS=off)";
     auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(6, 14, 3, 5u);
     GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> kernels, eigen;
     kernels.setProblem(p);  // Auto: kernels from n = 12 on
@@ -206,21 +264,43 @@ TEST(GNRiccatiSolver, SmallMatrixKernelsEqualEigenAndDenseKKT) {
     EXPECT_FALSE(kernels.usesSmallMatrixKernels());
 }
 
-TEST(GNRiccatiSolver, SmallMatrixKernelsReportIndefiniteHessians) {
-    if (!smallkernels::available())
-        GTEST_SKIP() << "no AVX-512 on this CPU";
+TEST(GNRiccatiSolver, EveryPathReportsIndefiniteHessians) {
     auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(4, 12, 4, 9u);
     p->R_[2](3, 3) = -1e3;  // indefinite at stage 2 only
+    for (RiccatiProducts products : everyProductPath()) {
+        GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> solver;
+        solver.setMatrixProducts(products);
+        solver.setProblem(p);
+        try {
+            solver.solve();
+            ADD_FAILURE() << pathName(products) << ": expected a ct::Error";
+        } catch (const ct::Error& e) {
+            EXPECT_NE(std::string(e.what()).find("at stage 2 is not positive definite"),
+                      std::string::npos)
+                << pathName(products) << ": " << e.what();
+        }
+    }
+}
+
+TEST(GNRiccatiSolver, KernelsTheCpuLacksAreRefusedByName) {
     GNRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic> solver;
-    solver.setProblem(p);
-    ASSERT_TRUE(solver.usesSmallMatrixKernels());
-    try {
-        solver.solve();
-        FAIL() << "expected a ct::Error";
-    } catch (const ct::Error& e) {
-        EXPECT_NE(std::string(e.what()).find("at stage 2 is not positive definite"),
-                  std::string::npos)
-            << e.what();
+    const std::pair<RiccatiProducts, smallkernels::KernelIsa> forced[] = {
+        {RiccatiProducts::Avx2Kernels, smallkernels::KernelIsa::Avx2},
+        {RiccatiProducts::Avx512Kernels, smallkernels::KernelIsa::Avx512}};
+    for (const auto& [products, isa] : forced) {
+        if (smallkernels::supported(isa)) {
+            EXPECT_NO_THROW(solver.setMatrixProducts(products));
+            continue;
+        }
+        try {
+            solver.setMatrixProducts(products);
+            ADD_FAILURE() << pathName(products) << " was accepted on a CPU without it";
+        } catch (const ct::Error& e) {
+            EXPECT_NE(std::string(e.what()).find(
+                          pathName(products) == std::string("avx2") ? "AVX2" : "AVX-512"),
+                      std::string::npos)
+                << e.what();
+        }
     }
 }
 
@@ -287,14 +367,14 @@ TEST(GNRiccatiSolver, VectorPassEqualsFullSolve) {
     expectVectorPassEqualsSolve<4, 2>(4, 2, RiccatiProducts::Eigen, 0.0, true);
     expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(13, 4, RiccatiProducts::Eigen, 0.2,
                                                                 true);
-    if (smallkernels::available())
-        expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(
-            13, 4, RiccatiProducts::SmallMatrixKernels, 0.2, true);
-    if (smallkernels::available()) {
-        expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(
-            13, 4, RiccatiProducts::SmallMatrixKernels, 0.0);
-        expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(
-            13, 4, RiccatiProducts::SmallMatrixKernels, 0.2);
+    for (RiccatiProducts products : everyProductPath()) {
+        if (products == RiccatiProducts::Eigen)
+            continue;
+        SCOPED_TRACE(pathName(products));
+        for (bool stabilized : {false, true})
+            for (double epsilon : {0.0, 0.2})
+                expectVectorPassEqualsSolve<Eigen::Dynamic, Eigen::Dynamic>(13, 4, products,
+                                                                            epsilon, stabilized);
     }
 }
 
@@ -302,10 +382,7 @@ TEST(GNRiccatiSolver, VectorPassEqualsFullSolve) {
 // shifted Hessian, and keeps S positive semidefinite where the standard form's cancellation does
 // not: a state weight of 1e10 on the controllable direction of a two-state chain.
 TEST(GNRiccatiSolver, StabilizedRecursionEqualsStandard) {
-    std::vector<RiccatiProducts> products{RiccatiProducts::Eigen};
-    if (smallkernels::available())
-        products.push_back(RiccatiProducts::SmallMatrixKernels);
-    for (RiccatiProducts product : products) {
+    for (RiccatiProducts product : everyProductPath()) {
         for (double epsilon : {0.0, 0.4}) {
             auto p = randomProblem<Eigen::Dynamic, Eigen::Dynamic>(10, 14, 5, 77u);
             RiccatiRegularization reg;

@@ -454,6 +454,21 @@ TEST(RiccatiIPMSolver, KernelAndEigenProductsAgreeWithGeneralRows) {
     const auto r = expectOptimal(eigen, *p);
     EXPECT_GT(r.active, 3);
     EXPECT_LT(maxDifference(eigen, fast, K), 1e-8);
+    // Each instruction set's kernels, forced, whatever Auto picked.
+    namespace sk = ct::optcon::smallkernels;
+    const std::pair<RiccatiProducts, sk::KernelIsa> forced[] = {
+        {RiccatiProducts::Avx2Kernels, sk::KernelIsa::Avx2},
+        {RiccatiProducts::Avx512Kernels, sk::KernelIsa::Avx512}};
+    for (const auto& [products, isa] : forced) {
+        if (!sk::supported(isa))
+            continue;
+        RiccatiIPMSolver<Eigen::Dynamic, Eigen::Dynamic> onIsa(tightSettings());
+        onIsa.setMatrixProducts(products);
+        onIsa.setProblem(p);
+        onIsa.solve();
+        ASSERT_EQ(onIsa.getStatus(), IPMStatus::CONVERGED) << sk::isaName(isa);
+        EXPECT_LT(maxDifference(eigen, onIsa, K), 1e-8) << sk::isaName(isa);
+    }
 }
 
 TEST(RiccatiIPMSolver, StagewisePassEqualsSolve) {

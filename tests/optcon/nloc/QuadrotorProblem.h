@@ -49,13 +49,18 @@ struct QuadrotorWeights {
     }
 };
 
-//! Point-to-point flight of the quadrotor to p = (1, 0.5, 0.3) around hover thrust (9.81).
+//! Point-to-point flight of the quadrotor to p = (1, 0.5, 0.3) around hover thrust (9.81), with
+//! the generated linearisation (JIT-compiled under jitName) or, for an empty name, numerical.
 template <int N = kDyn, int M = kDyn>
 ct::optcon::ContinuousOptConProblem<N, M> quadrotorProblem(double tf, const std::string& jitName) {
     using namespace ct::optcon;
-    auto linearizer = std::make_shared<ct::core::ADCodegenLinearizer<N, M>>(
-        std::make_shared<QuadrotorSystem<ct::core::ADCGScalar, N, M>>());
-    linearizer->compileJIT(jitName);
+    // No name: the problem's own numerical (finite-difference) linearizer.
+    std::shared_ptr<ct::core::ADCodegenLinearizer<N, M>> linearizer;
+    if (!jitName.empty()) {
+        linearizer = std::make_shared<ct::core::ADCodegenLinearizer<N, M>>(
+            std::make_shared<QuadrotorSystem<ct::core::ADCGScalar, N, M>>());
+        linearizer->compileJIT(jitName);
+    }
     const QuadrotorWeights w;
     const Eigen::Matrix<double, N, N> Q = w.q.asDiagonal(), Qf = w.qf.asDiagonal();
     const Eigen::Matrix<double, M, M> R = w.r.asDiagonal();

@@ -120,8 +120,8 @@ void SensitivityIntegrator<N, M, S>::substep(StateVectorT& x, const S& t, const 
             if (sens) {
                 // Phi+ = (I + h A) Phi, Gamma+ = (I + h A) Gamma + h B
                 jacobiansAt(x, t, u);
-                Jx1_.noalias() = Ajac_ * Phi_;
-                Ju1_.noalias() = Ajac_ * Gamma_;
+                assignProduct(Jx1_, Ajac_, Phi_);
+                assignProduct(Ju1_, Ajac_, Gamma_);
                 Phi_ += h * Jx1_;
                 Gamma_ += h * (Ju1_ + Bjac_);
             }
@@ -138,9 +138,9 @@ void SensitivityIntegrator<N, M, S>::substep(StateVectorT& x, const S& t, const 
                 system_->computeControlledDynamics(xi, ti, u, k);
                 if (sens) {
                     jacobiansAt(xi, ti, u);
-                    Jx.noalias() = Ajac_ * Pi;
+                    assignProduct(Jx, Ajac_, Pi);
                     Ju = Bjac_;
-                    Ju.noalias() += Ajac_ * Gi;
+                    addProduct(Ju, Ajac_, Gi);
                 }
             };
             stage(x, t, k1_, Jx1_, Ju1_, Phi_, Gamma_);

@@ -3,6 +3,7 @@
 #include <memory>
 #include <sstream>
 
+#include "../common/SmallProducts.h"
 #include "../integration/IntegrationType.h"
 #include "../systems/ControlledSystem.h"
 #include "../systems/LinearSystem.h"

@@ -33,9 +33,7 @@ void GNRiccatiSolver<N, M>::allocateWorkspace() {
     Acl_.setZero(n, n);
     w_.setZero(m);
     inverseWork_.assign(static_cast<std::size_t>(smallkernels::invertWorkSize(m)), 0.0);
-    useSmallKernels_ = products_ == RiccatiProducts::SmallMatrixKernels ||
-                       (products_ == RiccatiProducts::Auto && smallkernels::available() &&
-                        n >= kSmallKernelsMinStateDim);
+    chooseKernels(n);
     G_.setZero(m, n);
     HL_.setZero(m, n);
     g_.setZero(m);
@@ -50,11 +48,50 @@ template <int N, int M>
 void GNRiccatiSolver<N, M>::setMatrixProducts(RiccatiProducts products) {
     if (products == RiccatiProducts::SmallMatrixKernels && !smallkernels::available())
         throw ct::Error(
-            "GNRiccatiSolver::setMatrixProducts: the small-matrix kernels need AVX-512, which this "
-            "CPU does not have (use Auto or Eigen)");
+            "GNRiccatiSolver::setMatrixProducts: the small-matrix kernels need AVX2 or AVX-512, "
+            "which this CPU does not have or CT_SMALL_KERNELS turned off (use Auto or Eigen)");
+    if (products == RiccatiProducts::Avx2Kernels &&
+        !smallkernels::supported(smallkernels::KernelIsa::Avx2))
+        throw ct::Error(
+            "GNRiccatiSolver::setMatrixProducts: Avx2Kernels, but this CPU has no AVX2 + FMA");
+    if (products == RiccatiProducts::Avx512Kernels &&
+        !smallkernels::supported(smallkernels::KernelIsa::Avx512))
+        throw ct::Error(
+            "GNRiccatiSolver::setMatrixProducts: Avx512Kernels, but this CPU has no AVX-512");
     products_ = products;
     if (this->problem_)
         allocateWorkspace();
+}
+
+template <int N, int M>
+void GNRiccatiSolver<N, M>::chooseKernels(int n) {
+    using smallkernels::KernelIsa;
+    switch (products_) {
+        case RiccatiProducts::Avx2Kernels:
+            kernels_ = smallkernels::Kernels(KernelIsa::Avx2);
+            useSmallKernels_ = true;
+            break;
+        case RiccatiProducts::Avx512Kernels:
+            kernels_ = smallkernels::Kernels(KernelIsa::Avx512);
+            useSmallKernels_ = true;
+            break;
+        case RiccatiProducts::SmallMatrixKernels:
+            kernels_ = smallkernels::Kernels();
+            useSmallKernels_ = kernels_.isa() != KernelIsa::Portable;
+            if (!useSmallKernels_)  // CT_SMALL_KERNELS changed since setMatrixProducts
+                throw ct::Error(
+                    "GNRiccatiSolver: SmallMatrixKernels, but CT_SMALL_KERNELS turned them off");
+            break;
+        case RiccatiProducts::Eigen:
+            kernels_ = smallkernels::Kernels();  // its triangle mirror only
+            useSmallKernels_ = false;
+            break;
+        case RiccatiProducts::Auto:
+            kernels_ = smallkernels::Kernels();
+            useSmallKernels_ =
+                kernels_.isa() != KernelIsa::Portable && n >= kSmallKernelsMinStateDim;
+            break;
+    }
 }
 
 template <int N, int M>
@@ -71,6 +108,19 @@ void GNRiccatiSolver<N, M>::regularize() {
                 std::min(this->smallestEigenvalue_, eig_.eigenvalues().minCoeff());
         }
     } else {
+        // The floor leaves H as it is when its smallest eigenvalue is at least epsilon, which a
+        // Cholesky factorisation of H - epsilon I shows for m^3/6 flops; the eigen-decomposition
+        // (about 9 m^3 and the stage's largest cost at m = 4) runs only where that fails.
+        if (!this->regularization_.recordSmallestEigenvalue) {
+            Hreg_ = H_;
+            Hreg_.diagonal().array() -= this->regularization_.epsilon;
+            llt_.compute(Hreg_);
+            if (llt_.info() == Eigen::Success) {
+                Hreg_ = H_;
+                hessianShifted_ = false;
+                return;
+            }
+        }
         eig_.compute(H_);
         const auto& lambda = eig_.eigenvalues();
         this->smallestEigenvalue_ = std::min(this->smallestEigenvalue_, lambda.minCoeff());
@@ -145,8 +195,8 @@ const typename GNRiccatiSolver<N, M>::FeedbackMatrixT& GNRiccatiSolver<N, M>::fe
     if (!hessianShifted_)
         return G_;
     HL_ = G_;
-    HL_.noalias() += H_ * L;
-    HL_.noalias() -= Hreg_ * L;
+    core::addProduct(HL_, H_, L);
+    core::subtractProduct(HL_, Hreg_, L);
     return HL_;
 }
 
@@ -160,14 +210,14 @@ void GNRiccatiSolver<N, M>::stageGainsWithEigen(int k) {
     auto& L = this->L_[i];
     auto& lv = this->lv_[i];
 
-    SA_.noalias() = Snext * A;
-    SB_.noalias() = Snext * B;
+    core::assignProduct(SA_, Snext, A);
+    core::assignProduct(SB_, Snext, B);
     Sb_ = sv_[i + 1];
     Sb_.noalias() += Snext * p.b_[i];
     H_ = p.R_[i];
-    H_.noalias() += B.transpose() * SB_;
+    core::addProduct(H_, B.transpose(), SB_);
     G_ = p.P_[i];
-    G_.noalias() += B.transpose() * SA_;
+    core::addProduct(G_, B.transpose(), SA_);
     g_ = p.rv_[i];
     g_.noalias() += B.transpose() * Sb_;
 
@@ -181,7 +231,7 @@ void GNRiccatiSolver<N, M>::stageGainsWithEigen(int k) {
     negHinv.setIdentity();
     llt_.solveInPlace(negHinv);
     negHinv = -negHinv;
-    L.noalias() = negHinv * G_;
+    core::assignProduct(L, negHinv, G_);
     lv.noalias() = negHinv * g_;
     keepHessianShift(k);
 }
@@ -198,22 +248,26 @@ void GNRiccatiSolver<N, M>::stageWithEigen(int k) {
     // S = Q + A'SA + L'HL + L'G + G'L. With L = -Hreg^-1 G the last three terms are
     // L'G + L'(H - Hreg)L, which is L'G alone when the regularisation left H unchanged. S is
     // symmetric: the lower triangle is mirrored into the upper one (without AVX-512 only the lower
-    // triangle is computed).
+    // triangle is computed by Eigen).
     auto& S = S_[i];
     S = p.Q_[i];
     const FeedbackMatrixT& LG = feedbackCostTerm(L);
+    if constexpr (core::isSmallFixedProduct<StateMatrixT, StateMatrixT>()) {
+        // Unrolled full products: at these sizes cheaper than a triangular GEMM's packing.
+        core::addProduct(S, A.transpose(), SA_);
+        core::addProduct(S, L.transpose(), LG);
+    } else {
 #if defined(__AVX512F__)
-    // Eigen's triangular products lag its full GEMM with AVX-512: at n = 36, m = 12 the full
-    // products take 10-12 us per stage against 14 us (SSE2: 29-34 us against 19-22 us).
-    S.noalias() += A.transpose() * SA_;
-    S.noalias() += L.transpose() * LG;
+        // Eigen's triangular products lag its full GEMM with AVX-512: at n = 36, m = 12 the full
+        // products take 10-12 us per stage against 14 us (SSE2: 29-34 us against 19-22 us).
+        S.noalias() += A.transpose() * SA_;
+        S.noalias() += L.transpose() * LG;
 #else
-    S.template triangularView<Eigen::Lower>() += A.transpose() * SA_;
-    S.template triangularView<Eigen::Lower>() += L.transpose() * LG;
+        S.template triangularView<Eigen::Lower>() += A.transpose() * SA_;
+        S.template triangularView<Eigen::Lower>() += L.transpose() * LG;
 #endif
-    // (It has a scalar form for CPUs without AVX-512.)
-    smallkernels::mirrorLowerTriangle(static_cast<int>(S.rows()), S.data(),
-                                      static_cast<int>(S.rows()));
+    }
+    kernels_.mirrorLowerTriangle(static_cast<int>(S.rows()), S.data(), static_cast<int>(S.rows()));
 
     Hl_.noalias() = H_ * lv;
     auto& s = sv_[i];
@@ -239,14 +293,14 @@ void GNRiccatiSolver<N, M>::stabilizedStage(int k) {
     // that an ill-conditioned H (interior-point barrier weights) cannot make S indefinite
     // through the cancellation in A'S'A - G'H^-1 G.
     At_ = A;
-    At_.noalias() += B * L;    // A + BL
-    SA_.noalias() += SB_ * L;  // S'(A + BL)
+    core::addProduct(At_, B, L);    // A + BL
+    core::addProduct(SA_, SB_, L);  // S'(A + BL)
     auto& S = S_[i];
     S = p.Q_[i];
-    S.noalias() += At_.transpose() * SA_;
+    core::addProduct(S, At_.transpose(), SA_);
     HL_ = p.P_[i];
-    HL_.noalias() += 0.5 * p.R_[i] * L;   // P + RL/2
-    SA_.noalias() = L.transpose() * HL_;  // L'P + L'RL/2
+    core::addProduct(HL_, 0.5 * p.R_[i], L);       // P + RL/2
+    core::assignProduct(SA_, L.transpose(), HL_);  // L'P + L'RL/2
     S += SA_;
     S += SA_.transpose();
     stabilizedStageVectors(k);
@@ -282,7 +336,7 @@ void GNRiccatiSolver<N, M>::stageGainsWithKernels(int k) {
     // The same recursion as stageWithEigen. The kernels multiply column-major operands as they
     // are (X Y), so A', B' and L' are copied once per stage (O(n^2) against the O(n^3) products),
     // and matrix-vector products are products with one column.
-    namespace sk = smallkernels;
+    const smallkernels::Kernels& sk = kernels_;
     const auto& p = *this->problem_;
     const std::size_t i = static_cast<std::size_t>(k);
     const auto& A = p.A_[i];
@@ -292,21 +346,21 @@ void GNRiccatiSolver<N, M>::stageGainsWithKernels(int k) {
     auto& lv = this->lv_[i];
     const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
 
-    sk::multiply(n, n, n, Snext.data(), n, A.data(), n, SA_.data(), n, false, false);
-    sk::multiply(n, m, n, Snext.data(), n, B.data(), n, SB_.data(), n, false, false);
-    sk::multiplyAdd(n, 1, n, Snext.data(), n, p.b_[i].data(), n, sv_[i + 1].data(), n, Sb_.data(),
-                    n, false);
-    sk::transpose(n, m, B.data(), n, Bt_.data(), m);
-    sk::multiplyAdd(m, m, n, Bt_.data(), m, SB_.data(), n, p.R_[i].data(), m, H_.data(), m, false);
-    sk::multiplyAdd(m, n, n, Bt_.data(), m, SA_.data(), n, p.P_[i].data(), m, G_.data(), m, false);
-    sk::multiplyAdd(m, 1, n, Bt_.data(), m, Sb_.data(), n, p.rv_[i].data(), m, g_.data(), m, false);
+    sk.multiply(n, n, n, Snext.data(), n, A.data(), n, SA_.data(), n, false, false);
+    sk.multiply(n, m, n, Snext.data(), n, B.data(), n, SB_.data(), n, false, false);
+    sk.multiplyAdd(n, 1, n, Snext.data(), n, p.b_[i].data(), n, sv_[i + 1].data(), n, Sb_.data(), n,
+                   false);
+    sk.transpose(n, m, B.data(), n, Bt_.data(), m);
+    sk.multiplyAdd(m, m, n, Bt_.data(), m, SB_.data(), n, p.R_[i].data(), m, H_.data(), m, false);
+    sk.multiplyAdd(m, n, n, Bt_.data(), m, SA_.data(), n, p.P_[i].data(), m, G_.data(), m, false);
+    sk.multiplyAdd(m, 1, n, Bt_.data(), m, Sb_.data(), n, p.rv_[i].data(), m, g_.data(), m, false);
 
     regularize();
     double* negHinv = negHinv_[i].data();
-    if (!sk::invertPositiveDefinite(m, Hreg_.data(), m, -1.0, negHinv, m, inverseWork_.data()))
+    if (!sk.invertPositiveDefinite(m, Hreg_.data(), m, -1.0, negHinv, m, inverseWork_.data()))
         throwNotPositiveDefinite(k);
-    sk::multiply(m, n, m, negHinv, m, G_.data(), m, L.data(), m, false, false);
-    sk::multiply(m, 1, m, negHinv, m, g_.data(), m, lv.data(), m, false, false);
+    sk.multiply(m, n, m, negHinv, m, G_.data(), m, L.data(), m, false, false);
+    sk.multiply(m, 1, m, negHinv, m, g_.data(), m, lv.data(), m, false, false);
     keepHessianShift(k);
 }
 
@@ -314,7 +368,7 @@ template <int N, int M>
 void GNRiccatiSolver<N, M>::stabilizedStageWithKernels(int k) {
     // stabilizedStage on the kernels: the Joseph form's extra products (A + BL, S'BL, L'(P + RL/2))
     // are n^2 m each, against the n^3 of S'A and (A + BL)'S'(A + BL).
-    namespace sk = smallkernels;
+    const smallkernels::Kernels& sk = kernels_;
     stageGainsWithKernels(k);
     const auto& p = *this->problem_;
     const std::size_t i = static_cast<std::size_t>(k);
@@ -323,25 +377,25 @@ void GNRiccatiSolver<N, M>::stabilizedStageWithKernels(int k) {
     const auto& L = this->L_[i];
     const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
     auto& S = S_[i];
-    sk::multiplyAdd(n, n, m, B.data(), n, L.data(), m, A.data(), n, Acl_.data(), n, false);
-    sk::multiply(n, n, m, SB_.data(), n, L.data(), m, SA_.data(), n, true, false);  // S'(A + BL)
-    sk::transpose(n, n, Acl_.data(), n, At_.data(), n);
-    sk::multiplyAdd(n, n, n, At_.data(), n, SA_.data(), n, p.Q_[i].data(), n, S.data(), n, true);
-    sk::multiply(m, n, m, p.R_[i].data(), m, L.data(), m, HL_.data(), m, false, false);
+    sk.multiplyAdd(n, n, m, B.data(), n, L.data(), m, A.data(), n, Acl_.data(), n, false);
+    sk.multiply(n, n, m, SB_.data(), n, L.data(), m, SA_.data(), n, true, false);  // S'(A + BL)
+    sk.transpose(n, n, Acl_.data(), n, At_.data(), n);
+    sk.multiplyAdd(n, n, n, At_.data(), n, SA_.data(), n, p.Q_[i].data(), n, S.data(), n, true);
+    sk.multiply(m, n, m, p.R_[i].data(), m, L.data(), m, HL_.data(), m, false, false);
     HL_ = p.P_[i] + 0.5 * HL_;  // P + RL/2
-    sk::transpose(m, n, L.data(), m, Lt_.data(), n);
-    sk::multiply(n, n, m, Lt_.data(), n, HL_.data(), m, Acl_.data(), n, false,
-                 false);  // L'(P+RL/2)
+    sk.transpose(m, n, L.data(), m, Lt_.data(), n);
+    sk.multiply(n, n, m, Lt_.data(), n, HL_.data(), m, Acl_.data(), n, false,
+                false);  // L'(P+RL/2)
     for (int c = 0; c < n; ++c)
         for (int r = c; r < n; ++r)
             S(r, c) += Acl_(r, c) + Acl_(c, r);
-    sk::mirrorLowerTriangle(n, S.data(), n);
+    sk.mirrorLowerTriangle(n, S.data(), n);
     stabilizedStageVectors(k);
 }
 
 template <int N, int M>
 void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
-    namespace sk = smallkernels;
+    const smallkernels::Kernels& sk = kernels_;
     stageGainsWithKernels(k);
     const auto& p = *this->problem_;
     const std::size_t i = static_cast<std::size_t>(k);
@@ -352,24 +406,24 @@ void GNRiccatiSolver<N, M>::stageWithSmallKernels(int k) {
 
     // S = Q + A'SA + L'(G + (H - Hreg) L), lower triangle, then mirrored (see stageWithEigen).
     auto& S = S_[i];
-    sk::transpose(n, n, A.data(), n, At_.data(), n);
-    sk::transpose(m, n, L.data(), m, Lt_.data(), n);
+    sk.transpose(n, n, A.data(), n, At_.data(), n);
+    sk.transpose(m, n, L.data(), m, Lt_.data(), n);
     const double* LG = feedbackCostTerm(L).data();
-    sk::multiplyAdd(n, n, n, At_.data(), n, SA_.data(), n, p.Q_[i].data(), n, S.data(), n, true);
-    sk::multiply(n, n, m, Lt_.data(), n, LG, m, S.data(), n, true, true);
-    sk::mirrorLowerTriangle(n, S.data(), n);
+    sk.multiplyAdd(n, n, n, At_.data(), n, SA_.data(), n, p.Q_[i].data(), n, S.data(), n, true);
+    sk.multiply(n, n, m, Lt_.data(), n, LG, m, S.data(), n, true, true);
+    sk.mirrorLowerTriangle(n, S.data(), n);
 
     // s = q + A'(s + Sb) + G'lv + L'(g + H lv) = q + A'(s + Sb) + L'(g + (H - Hreg) lv), as
     // G = -Hreg L.
-    sk::multiply(m, 1, m, H_.data(), m, lv.data(), m, Hl_.data(), m, false, false);
+    sk.multiply(m, 1, m, H_.data(), m, lv.data(), m, Hl_.data(), m, false, false);
     w_ = g_;
     if (hessianShifted_) {
         w_ += Hl_;
         w_.noalias() -= Hreg_ * lv;
     }
     auto& s = sv_[i];
-    sk::multiplyAdd(n, 1, n, At_.data(), n, Sb_.data(), n, p.qv_[i].data(), n, s.data(), n, false);
-    sk::multiply(n, 1, m, Lt_.data(), n, w_.data(), m, s.data(), n, true, false);
+    sk.multiplyAdd(n, 1, n, At_.data(), n, Sb_.data(), n, p.qv_[i].data(), n, s.data(), n, false);
+    sk.multiply(n, 1, m, Lt_.data(), n, w_.data(), m, s.data(), n, true, false);
     predictedChange_ += lv.dot(g_) + 0.5 * lv.dot(Hl_);
 }
 

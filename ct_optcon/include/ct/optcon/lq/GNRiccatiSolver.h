@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include <ct/core/common/SmallProducts.h>
+
 #include "LQOCSolver.h"
 #include "SmallMatrixKernels.h"
 
@@ -19,9 +21,11 @@ namespace optcon {
  * computeStatesAndControls() allocate nothing. Constrained problems are rejected.
  * Usage: `GNRiccatiSolver<2, 1> s; s.setProblem(lq); s.solve(); s.computeStatesAndControls();`
  */
-//! How GNRiccatiSolver forms its stage products: Auto takes the AVX-512 small-matrix kernels
-//! (smallkernels) where the CPU has them and n >= 12, Eigen's products otherwise.
-enum class RiccatiProducts { Auto, Eigen, SmallMatrixKernels };
+//! How GNRiccatiSolver forms its stage products. Auto takes the small-matrix kernels
+//! (smallkernels::defaultIsa(): AVX-512, else AVX2 + FMA) where the CPU has them and n >= 12,
+//! Eigen's products otherwise; SmallMatrixKernels the kernels of defaultIsa() at any size;
+//! Avx2Kernels and Avx512Kernels force one instruction set (for tests and comparisons).
+enum class RiccatiProducts { Auto, Eigen, SmallMatrixKernels, Avx2Kernels, Avx512Kernels };
 
 template <int STATE_DIM, int CONTROL_DIM>
 class GNRiccatiSolver : public LQOCSolver<STATE_DIM, CONTROL_DIM> {
@@ -37,12 +41,14 @@ public:
     explicit GNRiccatiSolver(const RiccatiRegularization& settings = RiccatiRegularization());
 
     /**
-     * Chooses the stage products (Auto by default). Both give the same solution to rounding;
-     * SmallMatrixKernels throws on a CPU without AVX-512.
+     * Chooses the stage products (Auto by default). All give the same solution to rounding; a
+     * choice of kernels this CPU does not run throws ct::Error naming the instruction set.
      */
     void setMatrixProducts(RiccatiProducts products);
     //! True when the backward pass of the current problem runs on the small-matrix kernels.
     bool usesSmallMatrixKernels() const { return useSmallKernels_; }
+    //! The kernels the pass uses (their instruction set: smallMatrixKernels().isa()).
+    const smallkernels::Kernels& smallMatrixKernels() const { return kernels_; }
     /**
      * The stabilised recursion: S = Q + L'P + P'L + L'RL + (A + BL)'S'(A + BL), a sum of positive
      * semidefinite terms, instead of Q + A'S'A - G'H^-1 G, whose cancellation loses precision when
@@ -94,11 +100,13 @@ private:
     void stabilizedStageVectors(int k);  // s_k, the model change of the stabilised stage
     void stageWithSmallKernels(int k);
     void keepHessianShift(int k);  // H - Hreg of stage k, for backwardVectorPass
+    void chooseKernels(int n);     // kernels_ and useSmallKernels_ from products_
 
     // Below this state dimension Eigen's (fixed-size, unrolled) products are as fast.
     static constexpr int kSmallKernelsMinStateDim = 12;
     RiccatiProducts products_ = RiccatiProducts::Auto;
     bool useSmallKernels_ = false;
+    smallkernels::Kernels kernels_{smallkernels::KernelIsa::Portable};
     bool stabilized_ = false;
 
     std::vector<StateMatrixT> S_;

@@ -15,7 +15,8 @@ struct RiccatiRegularization {
     //! true: H + epsilon I (a fixed shift); false: eigenvalues of H below epsilon raised to it.
     bool fixedHessianCorrection = true;
     double epsilon = 0.0;  //!< shift or eigenvalue floor
-    bool recordSmallestEigenvalue = false;
+    bool recordSmallestEigenvalue =
+        false;  //!< exact getSmallestEigenvalue (a decomposition a stage)
 };
 
 /**
@@ -86,7 +87,12 @@ public:
     const std::vector<ControlVectorT>& getSolutionControl() const { return u_sol_; }
     const std::vector<FeedbackMatrixT>& getFeedback() const { return L_; }
     const std::vector<ControlVectorT>& get_lv() const { return lv_; }
-    //! The smallest eigenvalue of the control Hessians R + B'SB seen in the last solve().
+    /**
+     * The smallest eigenvalue of the control Hessians R + B'SB seen in the last solve(). With the
+     * eigenvalue floor, a Hessian that a Cholesky factorisation showed to lie above the floor is
+     * not decomposed and counts as +infinity here, unless recordSmallestEigenvalue is set; with
+     * the fixed shift, only recordSmallestEigenvalue records it.
+     */
     double getSmallestEigenvalue() const { return smallestEigenvalue_; }
 
 protected:

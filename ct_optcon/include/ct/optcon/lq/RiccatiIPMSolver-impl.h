@@ -362,13 +362,14 @@ void RiccatiIPMSolver<N, M>::assembleStageMatrices(int k) {
                 DtW.noalias() = p.D_[i].transpose() * w.asDiagonal();
             if (riccati_.usesSmallMatrixKernels()) {
                 const int ldw = static_cast<int>(WC_.rows()), ldd = static_cast<int>(WD_.rows());
-                smallkernels::multiply(n, n, ng, CtW.data(), ldw, p.C_[i].data(), ng,
-                                       q.Q_[i].data(), n, true, false);
+                const smallkernels::Kernels& kernels = riccati_.smallMatrixKernels();
+                kernels.multiply(n, n, ng, CtW.data(), ldw, p.C_[i].data(), ng, q.Q_[i].data(), n,
+                                 true, false);
                 if (k < K) {
-                    smallkernels::multiply(m, n, ng, DtW.data(), ldd, p.C_[i].data(), ng,
-                                           q.P_[i].data(), m, true, false);
-                    smallkernels::multiply(m, m, ng, DtW.data(), ldd, p.D_[i].data(), ng,
-                                           q.R_[i].data(), m, true, false);
+                    kernels.multiply(m, n, ng, DtW.data(), ldd, p.C_[i].data(), ng, q.P_[i].data(),
+                                     m, true, false);
+                    kernels.multiply(m, m, ng, DtW.data(), ldd, p.D_[i].data(), ng, q.R_[i].data(),
+                                     m, true, false);
                 }
             } else {
                 q.Q_[i].noalias() += CtW.lazyProduct(p.C_[i]);
