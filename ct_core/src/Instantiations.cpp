@@ -1,6 +1,6 @@
 // Explicit instantiations of ct_core's heavy templates for double and Eigen::Dynamic, so that user
-// code with run-time sizes links against them instead of compiling them again.
-#define CT_CORE_INSTANTIATING
+// code with run-time sizes links against them instead of compiling them again. Each header declares
+// its instances extern; a definition may follow that declaration in the same file ([temp.explicit]).
 #include "ct/core/control/PIDController.h"
 #include "ct/core/control/StateFeedbackController.h"
 #include "ct/core/integration/Integrator.h"

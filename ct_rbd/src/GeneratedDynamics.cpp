@@ -1,4 +1,5 @@
-#include <ct/rbd/Instantiations.h>
+#include <ct/rbd/algorithm/Aba.h>
+#include <ct/rbd/algorithm/Rnea.h>
 #include <ct/rbd/codegen/GeneratedDynamics.h>
 #include <ct/rbd/spatial/Rotations.h>
 

@@ -7,7 +7,10 @@
 
 #include <ct/core/core.h>
 
-#include "Instantiations.h"
+#include "algorithm/Aba.h"
+#include "algorithm/Crba.h"
+#include "algorithm/Kinematics.h"
+#include "algorithm/Rnea.h"
 #include "codegen/GeneratedDynamics.h"
 #include "contact/EEContactModel.h"
 #include "control/InverseDynamicsController.h"

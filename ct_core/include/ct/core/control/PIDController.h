@@ -69,10 +69,9 @@ private:
 
 #include "PIDController-impl.h"
 
-#ifndef CT_CORE_INSTANTIATING
+// Compiled once in libct_core (src/Instantiations.cpp).
 namespace ct {
 namespace core {
 extern template class PIDController<double>;
 }
 }  // namespace ct
-#endif

@@ -81,10 +81,9 @@ private:
 
 #include "StateFeedbackController-impl.h"
 
-#ifndef CT_CORE_INSTANTIATING
+// Compiled once in libct_core (src/Instantiations.cpp).
 namespace ct {
 namespace core {
 extern template class StateFeedbackController<Eigen::Dynamic, Eigen::Dynamic, double>;
 }
 }  // namespace ct
-#endif

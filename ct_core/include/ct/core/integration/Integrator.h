@@ -105,10 +105,9 @@ private:
 
 #include "Integrator-impl.h"
 
-#ifndef CT_CORE_INSTANTIATING
+// Compiled once in libct_core (src/Instantiations.cpp).
 namespace ct {
 namespace core {
 extern template class Integrator<Eigen::Dynamic, double>;
 }
 }  // namespace ct
-#endif

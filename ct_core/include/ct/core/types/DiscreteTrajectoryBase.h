@@ -96,10 +96,9 @@ private:
 
 #include "DiscreteTrajectoryBase-impl.h"
 
-#ifndef CT_CORE_INSTANTIATING
+// Compiled once in libct_core (src/Instantiations.cpp).
 namespace ct {
 namespace core {
 extern template class DiscreteTrajectoryBase<Eigen::VectorXd, double>;
 }
 }  // namespace ct
-#endif

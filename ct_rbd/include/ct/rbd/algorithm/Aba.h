@@ -37,3 +37,16 @@ Vector6<S> solveSpd6(const Matrix6<S>& A, const Vector6<S>& b);
 }  // namespace ct
 
 #include "Aba-impl.h"
+
+// The instances compiled in libct_rbd (model/InstantiatedScalars.h).
+#define CT_RBD_ABA_INSTANCES(T, S)                                                            \
+    T const VectorX<S>& aba(const RigidBodyModel<S>&, RigidBodyData<S>&, const VectorX<S>&,   \
+                            const VectorX<S>&, const VectorX<S>&);                            \
+    T const VectorX<S>& aba(const RigidBodyModel<S>&, RigidBodyData<S>&, const Isometry3<S>&, \
+                            const MotionVector<S>&, const VectorX<S>&, const VectorX<S>&,     \
+                            const VectorX<S>&, const ForceVector<S>&);
+namespace ct {
+namespace rbd {
+CT_RBD_FOR_EACH_SCALAR(CT_RBD_ABA_INSTANCES, extern template)
+}  // namespace rbd
+}  // namespace ct

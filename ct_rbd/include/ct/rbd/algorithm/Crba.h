@@ -20,3 +20,12 @@ const MatrixX<S>& crba(const RigidBodyModel<S>& model, RigidBodyData<S>& data,
 }  // namespace ct
 
 #include "Crba-impl.h"
+
+// The instances compiled in libct_rbd (model/InstantiatedScalars.h).
+#define CT_RBD_CRBA_INSTANCES(T, S) \
+    T const MatrixX<S>& crba(const RigidBodyModel<S>&, RigidBodyData<S>&, const VectorX<S>&);
+namespace ct {
+namespace rbd {
+CT_RBD_FOR_EACH_SCALAR(CT_RBD_CRBA_INSTANCES, extern template)
+}  // namespace rbd
+}  // namespace ct

@@ -99,3 +99,26 @@ SpatialTransform<S> baseTransform(const Isometry3<S>& basePose);
 }  // namespace ct
 
 #include "Kinematics-impl.h"
+
+// The instances compiled in libct_rbd (model/InstantiatedScalars.h).
+#define CT_RBD_KINEMATICS_INSTANCES(T, S)                                                        \
+    T void forwardKinematics(const RigidBodyModel<S>&, RigidBodyData<S>&, const VectorX<S>&);    \
+    T void forwardKinematics(const RigidBodyModel<S>&, RigidBodyData<S>&, const VectorX<S>&,     \
+                             const VectorX<S>&);                                                 \
+    T void forwardKinematics(const RigidBodyModel<S>&, RigidBodyData<S>&, const Isometry3<S>&,   \
+                             const VectorX<S>&);                                                 \
+    T void forwardKinematics(const RigidBodyModel<S>&, RigidBodyData<S>&, const Isometry3<S>&,   \
+                             const MotionVector<S>&, const VectorX<S>&, const VectorX<S>&);      \
+    T Isometry3<S> framePose(const RigidBodyModel<S>&, const RigidBodyData<S>&, int);            \
+    T MotionVector<S> frameVelocity(const RigidBodyModel<S>&, const RigidBodyData<S>&, int);     \
+    T const MatrixX<S>& frameJacobian(const RigidBodyModel<S>&, RigidBodyData<S>&,               \
+                                      const VectorX<S>&, int);                                   \
+    T const MatrixX<S>& frameJacobian(const RigidBodyModel<S>&, RigidBodyData<S>&,               \
+                                      const Isometry3<S>&, const VectorX<S>&, int);              \
+    T void addExternalForce(const RigidBodyModel<S>&, RigidBodyData<S>&, int, const Vector3<S>&, \
+                            const Vector3<S>&);
+namespace ct {
+namespace rbd {
+CT_RBD_FOR_EACH_SCALAR(CT_RBD_KINEMATICS_INSTANCES, extern template)
+}  // namespace rbd
+}  // namespace ct

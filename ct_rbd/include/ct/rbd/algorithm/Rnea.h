@@ -47,3 +47,25 @@ const VectorX<Nd<S>>& computeGravityTerms(const RigidBodyModel<S>& model, RigidB
 }  // namespace ct
 
 #include "Rnea-impl.h"
+
+// The instances compiled in libct_rbd (model/InstantiatedScalars.h).
+#define CT_RBD_RNEA_INSTANCES(T, S)                                                             \
+    T const VectorX<S>& rnea(const RigidBodyModel<S>&, RigidBodyData<S>&, const VectorX<S>&,    \
+                             const VectorX<S>&, const VectorX<S>&);                             \
+    T const VectorX<S>& rnea(const RigidBodyModel<S>&, RigidBodyData<S>&, const Isometry3<S>&,  \
+                             const MotionVector<S>&, const MotionVector<S>&, const VectorX<S>&, \
+                             const VectorX<S>&, const VectorX<S>&);                             \
+    T const VectorX<S>& nonLinearEffects(const RigidBodyModel<S>&, RigidBodyData<S>&,           \
+                                         const VectorX<S>&, const VectorX<S>&);                 \
+    T const VectorX<S>& nonLinearEffects(const RigidBodyModel<S>&, RigidBodyData<S>&,           \
+                                         const Isometry3<S>&, const MotionVector<S>&,           \
+                                         const VectorX<S>&, const VectorX<S>&);                 \
+    T const VectorX<S>& computeGravityTerms(const RigidBodyModel<S>&, RigidBodyData<S>&,        \
+                                            const VectorX<S>&);                                 \
+    T const VectorX<S>& computeGravityTerms(const RigidBodyModel<S>&, RigidBodyData<S>&,        \
+                                            const Isometry3<S>&, const VectorX<S>&);
+namespace ct {
+namespace rbd {
+CT_RBD_FOR_EACH_SCALAR(CT_RBD_RNEA_INSTANCES, extern template)
+}  // namespace rbd
+}  // namespace ct

@@ -72,3 +72,11 @@ struct RigidBodyData {
 
 }  // namespace rbd
 }  // namespace ct
+
+// The instances compiled in libct_rbd (InstantiatedScalars.h).
+#define CT_RBD_DATA_INSTANCES(T, S) T struct RigidBodyData<S>;
+namespace ct {
+namespace rbd {
+CT_RBD_FOR_EACH_SCALAR(CT_RBD_DATA_INSTANCES, extern template)
+}  // namespace rbd
+}  // namespace ct

@@ -6,6 +6,7 @@
 
 #include "../spatial/SpatialInertia.h"
 #include "../spatial/SpatialTransform.h"
+#include "InstantiatedScalars.h"
 
 namespace ct {
 namespace rbd {
@@ -140,3 +141,11 @@ std::string readTextFile(const std::string& path, const char* where);
 }  // namespace ct
 
 #include "RigidBodyModel-impl.h"
+
+// The instances compiled in libct_rbd (InstantiatedScalars.h).
+#define CT_RBD_MODEL_INSTANCES(T, S) T class RigidBodyModel<S>;
+namespace ct {
+namespace rbd {
+CT_RBD_FOR_EACH_SCALAR(CT_RBD_MODEL_INSTANCES, extern template)
+}  // namespace rbd
+}  // namespace ct

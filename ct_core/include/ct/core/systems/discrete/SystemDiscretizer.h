@@ -62,10 +62,9 @@ private:
 
 #include "SystemDiscretizer-impl.h"
 
-#ifndef CT_CORE_INSTANTIATING
+// Compiled once in libct_core (src/Instantiations.cpp).
 namespace ct {
 namespace core {
 extern template class SystemDiscretizer<Eigen::Dynamic, Eigen::Dynamic, double>;
 }
 }  // namespace ct
-#endif
