@@ -89,7 +89,10 @@ TEST(HyQNmpc, RiccatiProductsSettingReachesTheSolver) {
         EXPECT_EQ(riccati->usesSmallMatrixKernels(), products == RiccatiProducts::Auto
                                                          ? sk::available()
                                                          : products != RiccatiProducts::Eigen);
-        if (products == RiccatiProducts::Avx2Kernels) {
+        if (products == RiccatiProducts::Auto && sk::available()) {
+            // n = 36: the widest kernels the CPU has.
+            EXPECT_EQ(riccati->smallMatrixKernels().isa(), sk::defaultIsa());
+        } else if (products == RiccatiProducts::Avx2Kernels) {
             EXPECT_EQ(riccati->smallMatrixKernels().isa(), sk::KernelIsa::Avx2);
         } else if (products == RiccatiProducts::Avx512Kernels) {
             EXPECT_EQ(riccati->smallMatrixKernels().isa(), sk::KernelIsa::Avx512);

@@ -246,6 +246,10 @@ TEST(GNRiccatiSolver, SmallMatrixKernelsEqualEigenAndDenseKKT) {
     eigen.setProblem(p);
     EXPECT_TRUE(kernels.usesSmallMatrixKernels());
     EXPECT_FALSE(eigen.usesSmallMatrixKernels());
+    // Auto at n = 14: AVX2 where the CPU has it (also next to AVX-512, faster below n = 24).
+    EXPECT_EQ(kernels.smallMatrixKernels().isa(),
+              smallkernels::supported(smallkernels::KernelIsa::Avx2) ? smallkernels::KernelIsa::Avx2
+                                                                     : smallkernels::defaultIsa());
     for (auto* solver : {&kernels, &eigen}) {
         solver->solve();
         solver->computeStatesAndControls();

@@ -86,11 +86,17 @@ void GNRiccatiSolver<N, M>::chooseKernels(int n) {
             kernels_ = smallkernels::Kernels();  // its triangle mirror only
             useSmallKernels_ = false;
             break;
-        case RiccatiProducts::Auto:
-            kernels_ = smallkernels::Kernels();
-            useSmallKernels_ =
-                kernels_.isa() != KernelIsa::Portable && n >= kSmallKernelsMinStateDim;
+        case RiccatiProducts::Auto: {
+            KernelIsa isa = smallkernels::defaultIsa();
+            // Below 24 rows a column is one full AVX-512 vector and a masked remainder, or less,
+            // where AVX2 fills three full ones: AVX2 is then the faster (1.2x at n = 12).
+            if (isa == KernelIsa::Avx512 && n < kAvx512MinStateDim &&
+                smallkernels::supported(KernelIsa::Avx2))
+                isa = KernelIsa::Avx2;
+            kernels_ = smallkernels::Kernels(isa);
+            useSmallKernels_ = isa != KernelIsa::Portable && n >= kSmallKernelsMinStateDim;
             break;
+        }
     }
 }
 

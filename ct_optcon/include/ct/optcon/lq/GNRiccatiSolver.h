@@ -22,9 +22,10 @@ namespace optcon {
  * Usage: `GNRiccatiSolver<2, 1> s; s.setProblem(lq); s.solve(); s.computeStatesAndControls();`
  */
 //! How GNRiccatiSolver forms its stage products. Auto takes the small-matrix kernels
-//! (smallkernels::defaultIsa(): AVX-512, else AVX2 + FMA) where the CPU has them and n >= 12,
-//! Eigen's products otherwise; SmallMatrixKernels the kernels of defaultIsa() at any size;
-//! Avx2Kernels and Avx512Kernels force one instruction set (for tests and comparisons).
+//! (smallkernels::defaultIsa(): AVX-512, else AVX2 + FMA; AVX2 for n < 24 where the CPU has both)
+//! where the CPU has them and n >= 12, Eigen's products otherwise; SmallMatrixKernels the kernels
+//! of defaultIsa() at any size; Avx2Kernels and Avx512Kernels force one instruction set (for tests
+//! and comparisons).
 enum class RiccatiProducts { Auto, Eigen, SmallMatrixKernels, Avx2Kernels, Avx512Kernels };
 
 template <int STATE_DIM, int CONTROL_DIM>
@@ -104,6 +105,8 @@ private:
 
     // Below this state dimension Eigen's (fixed-size, unrolled) products are as fast.
     static constexpr int kSmallKernelsMinStateDim = 12;
+    // Auto takes the AVX2 kernels below this state dimension where both instruction sets exist.
+    static constexpr int kAvx512MinStateDim = 24;
     RiccatiProducts products_ = RiccatiProducts::Auto;
     bool useSmallKernels_ = false;
     smallkernels::Kernels kernels_{smallkernels::KernelIsa::Portable};
