@@ -5,6 +5,7 @@ ct_add_module(optcon
   src/common/ConfigFile.cpp
   src/common/MatrixChecks.cpp
   src/constraint/Instantiations.cpp
+  src/costfunction/QuadraticWeights.cpp
   src/lq/RiccatiIPMSettings.cpp
   src/lq/SmallMatrixKernels.cpp
   src/lq/kernels/Portable.cpp

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <ct/models/Quadrotor.h>
+#include <unistd.h>
+
 #include <ct/optcon/optcon.h>
+#include <fstream>
 
 #include "../optcon/nloc/TestProblems.h"  // NLOptConSolver<2, 1> compiled once
 
@@ -65,6 +68,38 @@ TEST(OriginalApi, TheTutorialLinesCompileAndSolve) {
     std::ostringstream printed;
     initialSolution.getReferenceStateTrajectory().print(printed);
     EXPECT_EQ(printed.str().substr(0, 7), "0: 1 0\n");
+
+    // The original's other way to build the problem: no time horizon or initial state yet.
+    ContinuousOptConProblem<2, 1> later(dynamics, costFunction, linearizer);
+    try {
+        NLOptConSolver<state_dim, control_dim> tooEarly(later, ilqr_settings);
+        ADD_FAILURE() << "a problem without its time horizon was accepted";
+    } catch (const ct::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("call setTimeHorizon"), std::string::npos) << e.what();
+    }
+    later.setInitialState(x0);
+    later.setTimeHorizon(timeHorizon);
+    NLOptConSolver<state_dim, control_dim> sameSolve(later, ilqr_settings);
+    sameSolve.setInitialGuess(initController);
+    sameSolve.solve();
+    EXPECT_NEAR(sameSolve.getCost(), iLQR.getCost(), 1e-12 * iLQR.getCost());
+
+    // The original's cost file: a default-constructed term reads its block; verbose adding.
+    {
+        char dir[] = "/tmp/ct-original-api-XXXXXX";
+        const std::string file = std::string(::mkdtemp(dir)) + "/nlocCost.info";
+        std::ofstream(file) << "intermediateCost\n{\n weights\n {\n  Q\n  {\n   (0,0) 1.0\n"
+                               "   (1,1) 1.0\n  }\n  R\n  {\n   (0,0) 0.1\n  }\n }\n}\n";
+        std::shared_ptr<ct::optcon::TermQuadratic<state_dim, control_dim>> fromFile(
+            new ct::optcon::TermQuadratic<state_dim, control_dim>());
+        fromFile->loadConfigFile(file, "intermediateCost", false);
+        EXPECT_EQ(fromFile->Q(), Q);
+        EXPECT_EQ(fromFile->R(), R);
+        std::shared_ptr<ct::optcon::CostFunctionQuadratic<state_dim, control_dim>> fileCost(
+            new ct::optcon::CostFunctionAnalytical<state_dim, control_dim>());
+        fileCost->addIntermediateTerm(fromFile, false);
+        EXPECT_EQ(fileCost->intermediateTerms().size(), 1u);
+    }
 
     ct::optcon::mpc_settings mpc_settings;
     mpc_settings.stateForwardIntegration_ = true;

@@ -132,6 +132,8 @@ void NLOptConSettings::validate() const {
         os << "unknown lqocp_solver " << static_cast<int>(lqocp_solver);
     else if (nThreads < 1 || nThreads > kMaxThreads)
         os << "nThreads must be in [1, " << kMaxThreads << "], got " << nThreads;
+    else if (nThreadsEigen < 1 || nThreadsEigen > kMaxThreads)
+        os << "nThreadsEigen must be in [1, " << kMaxThreads << "], got " << nThreadsEigen;
     if (!os.str().empty())
         throw ct::Error("NLOptConSettings: " + os.str());
     lineSearchSettings.validate();
@@ -210,7 +212,16 @@ void NLOptConSettings::load(const std::string& filename, bool verbose, const std
          }},
         {"lqocp_solver",
          [&](const std::string& v) { s.lqocp_solver = r.choice("lqocp_solver", v, lqSolvers); }},
+        // The original's files spell this key without the q.
+        {"locp_solver",
+         [&](const std::string& v) { s.lqocp_solver = r.choice("locp_solver", v, lqSolvers); }},
+        {"recordSmallestEigenvalue",
+         [&](const std::string& v) {
+             s.recordSmallestEigenvalue = r.boolean("recordSmallestEigenvalue", v);
+         }},
         {"nThreads", [&](const std::string& v) { s.nThreads = r.integer("nThreads", v); }},
+        {"nThreadsEigen",
+         [&](const std::string& v) { s.nThreadsEigen = r.integer("nThreadsEigen", v); }},
         {"pipelineBackwardPass",
          [&](const std::string& v) {
              s.pipelineBackwardPass = r.boolean("pipelineBackwardPass", v);

@@ -311,3 +311,92 @@ TEST(CostFunctionLoader, ErrorsNameTheFileTheBlockAndTheKey) {
     EXPECT_NE(e.find("malformed"), std::string::npos) << e;
     EXPECT_THROW((CostFunctionAnalytical<2, 1>("/nonexistent/cost.info")), ct::Error);
 }
+
+// The original's way: a default-constructed TermQuadratic reads one named block (its NLOC
+// example's intermediateCost / finalCost), and addIntermediateTerm takes a verbose flag.
+TEST(CostFunctionLoader, TermQuadraticLoadsANamedBlockAsInTheOriginal) {
+    const std::string file = writeFile("nlocCost.info", R"(
+intermediateCost
+{
+    name "running"
+    weights
+    {
+        Q
+        {
+            (0,0) 2.0
+            (1,1) 0.5
+        }
+        R
+        {
+            (0,0) 0.1
+        }
+        x_des
+        {
+            (0,0) 1.0
+        }
+    }
+}
+finalCost
+{
+    weights
+    {
+        Q
+        {
+            scaling 10
+            (0,0) 1.0
+            (1,1) 1.0
+        }
+        R
+        {
+            (0,0) 0.0
+        }
+    }
+}
+noControlWeight
+{
+    weights
+    {
+        Q
+        {
+            (0,0) 1.0
+        }
+    }
+}
+)");
+    auto running = std::make_shared<TermQuadratic<2, 1>>();
+    running->loadConfigFile(file, "intermediateCost", false);
+    EXPECT_EQ(running->name(), "running");
+    EXPECT_EQ(running->Q(), Eigen::Vector2d(2.0, 0.5).asDiagonal().toDenseMatrix());
+    EXPECT_EQ(running->R()(0, 0), 0.1);
+    // (x - x_des)'Q(x - x_des) + u'Ru at x = (0, 1), u = 0.3: 2 + 0.5 + 0.009.
+    EXPECT_NEAR(running->evaluateLocal(Eigen::Vector2d(0.0, 1.0),
+                                       Eigen::Matrix<double, 1, 1>::Constant(0.3), 0.0),
+                2.509, 1e-12);
+    TermQuadratic<2, 1> terminal;
+    terminal.loadConfigFile(file, "finalCost");
+    EXPECT_EQ(terminal.name(), "finalCost");
+    EXPECT_EQ(terminal.Q(), (10.0 * Eigen::Matrix2d::Identity()).eval());
+
+    auto errorOfBlock = [&](const std::string& block) {
+        try {
+            terminal.loadConfigFile(file, block);
+        } catch (const ct::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(errorOfBlock("noSuchCost").find("block 'noSuchCost': no such block"),
+              std::string::npos);
+    EXPECT_NE(errorOfBlock("noControlWeight").find("key 'weights.R': missing required key"),
+              std::string::npos)
+        << errorOfBlock("noControlWeight");
+    EXPECT_EQ(terminal.Q(), (10.0 * Eigen::Matrix2d::Identity()).eval());  // unchanged
+
+    CostFunctionAnalytical<2, 1> cost;
+    testing::internal::CaptureStdout();
+    EXPECT_EQ(cost.addIntermediateTerm(running, true), 0u);
+    EXPECT_EQ(cost.addFinalTerm(std::make_shared<TermQuadratic<2, 1>>(terminal)), 0u);
+    const std::string printed = testing::internal::GetCapturedStdout();
+    EXPECT_NE(printed.find("added intermediate cost term 'running'"), std::string::npos);
+    EXPECT_EQ(printed.find("final"), std::string::npos);  // not verbose
+}

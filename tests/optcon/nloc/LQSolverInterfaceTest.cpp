@@ -99,3 +99,27 @@ TEST(LQSolverInterface, RejectsANullSolverAndStagewiseCallsItCannotServe) {
     regularised.setLQSolver(other);
     EXPECT_EQ(other->getRegularization().epsilon, 1e-3);
 }
+
+// recordSmallestEigenvalue (the original's setting) reaches the LQ solver: with it the smallest
+// eigenvalue of the control Hessians is recorded; without it the eigenvalue floor decomposes
+// only a Hessian that failed its Cholesky test (none here, or one below the floor).
+TEST(LQSolverInterface, TheSmallestEigenvalueIsRecordedWhenAsked) {
+    for (bool record : {false, true}) {
+        SCOPED_TRACE(record ? "recorded" : "not recorded");
+        auto s = ct_test::tightSettings(NLOptConSettings::GNMS, 1, kDt);
+        s.fixedHessianCorrection = false;
+        s.recordSmallestEigenvalue = record;
+        NLOptConSolver<2, 1> solver(ct_test::pendulumProblem(kK * kDt), s);
+        solver.setInitialGuess(ct_test::pendulumGuess(kK, kDt, true));
+        solver.runIteration();
+        const auto& lq = *solver.getLQSolver();
+        EXPECT_EQ(lq.getRegularization().recordSmallestEigenvalue, record);
+        const double smallest = lq.getSmallestEigenvalue();
+        if (record) {
+            EXPECT_TRUE(std::isfinite(smallest));
+            EXPECT_GT(smallest, 0.0);  // R + B'SB with R positive definite
+        } else {
+            EXPECT_TRUE(std::isinf(smallest) || smallest < s.epsilon) << smallest;
+        }
+    }
+}

@@ -43,6 +43,9 @@ ilqr
     maxDefectSum 1e-6
     meritFunctionRho 3.5
     nThreads 2
+    nThreadsEigen 4
+    recordSmallestEigenvalue true
+    locp_solver HPIPM_SOLVER
     printSummary false
     line_search
     {
@@ -67,6 +70,9 @@ ilqr
     EXPECT_DOUBLE_EQ(s.min_cost_improvement, 1e-9);
     EXPECT_DOUBLE_EQ(s.meritFunctionRho, 3.5);
     EXPECT_EQ(s.nThreads, 2);
+    EXPECT_EQ(s.nThreadsEigen, 4);
+    EXPECT_TRUE(s.recordSmallestEigenvalue);
+    EXPECT_EQ(s.lqocp_solver, NLOptConSettings::HPIPM_SOLVER);  // the original's key locp_solver
     EXPECT_FALSE(s.printSummary);
     EXPECT_EQ(s.lineSearchSettings.type, LineSearchSettings::TYPE::ARMIJO);
     EXPECT_DOUBLE_EQ(s.lineSearchSettings.alpha_0, 0.8);
@@ -152,6 +158,7 @@ ilqr
 
 TEST(NLOptConSettings, BoundsWhatWouldExhaustMemoryOrRunForHours) {
     for (const auto& [key, value] : {std::pair<const char*, const char*>{"nThreads", "100000"},
+                                     {"nThreadsEigen", "0"},
                                      {"max_iterations", "5000000"},
                                      {"K_sim", "1000000000"}}) {
         const std::string e = errorOf(std::string("ilqr\n{\n  ") + key + " " + value + "\n}\n");

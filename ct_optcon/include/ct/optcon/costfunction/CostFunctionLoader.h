@@ -122,24 +122,13 @@ void loadCostFunctionTerms(const boost::property_tree::ptree& tree, const std::s
         TermPtr term;
         try {
             if (kind == "quadratic" || kind == "quadratic-multiplicative") {
-                checkKeys(w, {"Q", "R", "x_des", "u_des"}, "weights.");
-                const Eigen::MatrixXd Q = matrix("Q", n, n, true), R = matrix("R", m, m, true);
-                // Checked here too, so that the error names the matrix's key.
-                for (const auto& [key, W] : {std::make_pair("Q", &Q), std::make_pair("R", &R)}) {
-                    try {
-                        checkWeight(*W, 0.0, kind + " term", key);
-                    } catch (const ct::Error& e) {
-                        throw fail(std::string("weights.") + key, e.what());
-                    }
-                }
-                const Eigen::VectorXd xd = matrix("x_des", n, 1, false);
-                const Eigen::VectorXd ud = matrix("u_des", m, 1, false);
+                const QuadraticWeights q = readQuadraticWeights(w, n, m, where, kind);
                 if (kind == "quadratic")
-                    term =
-                        std::make_shared<TermQuadratic<STATE_DIM, CONTROL_DIM>>(Q, R, xd, ud, name);
+                    term = std::make_shared<TermQuadratic<STATE_DIM, CONTROL_DIM>>(
+                        q.Q, q.R, q.x_des, q.u_des, name);
                 else
-                    term =
-                        std::make_shared<TermQuadMult<STATE_DIM, CONTROL_DIM>>(Q, R, xd, ud, name);
+                    term = std::make_shared<TermQuadMult<STATE_DIM, CONTROL_DIM>>(q.Q, q.R, q.x_des,
+                                                                                  q.u_des, name);
             } else if (kind == "linear") {
                 checkKeys(w, {"a", "b", "c"}, "weights.");
                 term = std::make_shared<TermLinear<STATE_DIM, CONTROL_DIM>>(

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <iostream>
+
 #include <memory>
 #include <vector>
 
@@ -60,18 +62,22 @@ public:
 
     virtual CostFunctionQuadratic* clone() const = 0;
 
-    //! Adds a term of L; returns its index.
-    std::size_t addIntermediateTerm(const TermPtr& term) {
+    //! Adds a term of L; returns its index. verbose prints the term's name (as the original).
+    std::size_t addIntermediateTerm(const TermPtr& term, bool verbose = false) {
         checkTerm(term, "addIntermediateTerm");
         intermediateTerms_.push_back(term);
         termsChanged();
+        if (verbose)
+            std::cout << "added intermediate cost term '" << term->name() << "'" << std::endl;
         return intermediateTerms_.size() - 1;
     }
-    //! Adds a term of Phi; returns its index.
-    std::size_t addFinalTerm(const TermPtr& term) {
+    //! Adds a term of Phi; returns its index. verbose prints the term's name.
+    std::size_t addFinalTerm(const TermPtr& term, bool verbose = false) {
         checkTerm(term, "addFinalTerm");
         finalTerms_.push_back(term);
         termsChanged();
+        if (verbose)
+            std::cout << "added final cost term '" << term->name() << "'" << std::endl;
         return finalTerms_.size() - 1;
     }
     const std::vector<TermPtr>& intermediateTerms() const { return intermediateTerms_; }

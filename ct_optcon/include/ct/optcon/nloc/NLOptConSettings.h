@@ -87,10 +87,13 @@ struct NLOptConSettings {
     double dt = 0.001;                      //!< stage length
     //! The number of stages of a time horizon T: round(T / dt) (the original's computeK).
     int computeK(double T) const;
-    int K_sim = 1;                          //!< integration substeps per stage
-    int K_shot = 1;                         //!< stages per shot (GNMS(M))
-    double epsilon = 1e-5;                  //!< Hessian regularisation of the LQ subproblem
-    bool fixedHessianCorrection = false;    //!< epsilon as a fixed shift, else an eigenvalue floor
+    int K_sim = 1;                        //!< integration substeps per stage
+    int K_shot = 1;                       //!< stages per shot (GNMS(M))
+    double epsilon = 1e-5;                //!< Hessian regularisation of the LQ subproblem
+    bool fixedHessianCorrection = false;  //!< epsilon as a fixed shift, else an eigenvalue floor
+    //! Record the smallest eigenvalue of every stage's control Hessian (one decomposition a stage;
+    //! the LQ solver's getSmallestEigenvalue), as in the original.
+    bool recordSmallestEigenvalue = false;
     int max_iterations = 100;
     double min_cost_improvement = 1e-4;  //!< converged when the merit changes by less
     double maxDefectSum = 1e-5;          //!< ... and the defects sum to less
@@ -102,6 +105,10 @@ struct NLOptConSettings {
     LQOCP_SOLVER lqocp_solver = GNRICCATI_SOLVER;
     LQOCSolverSettings lqoc_solver_settings;
     int nThreads = 1;
+    //! The original's thread count for Eigen's OpenMP products. ct is built without OpenMP and
+    //! parallelises over stages instead (nThreads), so this is checked (1 to kMaxThreads) and has
+    //! no effect; kept so that the original's code and settings files keep working.
+    int nThreadsEigen = 1;
     //! With nThreads > 1: the Riccati backward pass runs behind the parallel linearisation
     //! (stage by stage as they are ready) instead of after it. Same result, less time.
     bool pipelineBackwardPass = true;

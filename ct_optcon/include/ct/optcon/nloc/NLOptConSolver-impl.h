@@ -27,6 +27,7 @@ NLOptConSolver<N, M>::~NLOptConSolver() = default;
 template <int N, int M>
 void NLOptConSolver<N, M>::configure(const NLOptConSettings& settings) {
     settings.validate();
+    problem_.verify();  // a problem without its horizon is named before the horizon's checks
     checkSettingsFit(problem_.getTimeHorizon(), settings);  // before anything changes
     settings_ = settings;
     build();
@@ -90,6 +91,7 @@ void NLOptConSolver<N, M>::build() {
     RiccatiRegularization reg;
     reg.epsilon = settings_.epsilon;
     reg.fixedHessianCorrection = settings_.fixedHessianCorrection;
+    reg.recordSmallestEigenvalue = settings_.recordSmallestEigenvalue;
     lq_.configure(K_, n, m, reg);
     // Constraints: the LQ problem gets their structure, and the interior point solves it (unless
     // the user gave an LQ solver of their own).

@@ -53,6 +53,28 @@ public:
         }
         verify();
     }
+    /**
+     * The original's constructor without the time horizon and the initial state: x0 starts at
+     * zero, and a solver refuses the problem until setTimeHorizon has been called.
+     */
+    ContinuousOptConProblem(SystemPtr nonlinearSystem, CostPtr costFunction,
+                            LinearPtr linearSystem = nullptr)
+        : ProblemConstraints<ContinuousOptConProblem, STATE_DIM, CONTROL_DIM>(
+              "ContinuousOptConProblem"),
+          tf_(0.0),
+          system_(std::move(nonlinearSystem)),
+          linearSystem_(std::move(linearSystem)),
+          cost_(std::move(costFunction)),
+          horizonSet_(false) {
+        if (system_ && !linearSystem_) {
+            linearSystem_ =
+                std::make_shared<core::SystemLinearizer<STATE_DIM, CONTROL_DIM>>(system_);
+            ownLinearizer_ = true;
+        }
+        if (system_)
+            x0_ = StateVectorT::Zero(system_->stateDim());
+        check(false);
+    }
     //! As above, with constraint containers (each may be null).
     ContinuousOptConProblem(double tf, const StateVectorT& x0, SystemPtr nonlinearSystem,
                             CostPtr costFunction, LinearPtr linearSystem,
@@ -65,7 +87,58 @@ public:
     }
 
     //! Throws a ct::Error naming what is missing or inconsistent.
-    void verify() const {
+    void verify() const { check(true); }
+
+    double getTimeHorizon() const { return tf_; }
+    void setTimeHorizon(double tf) {
+        tf_ = tf;
+        horizonSet_ = true;
+        check(true);
+    }
+    const StateVectorT& getInitialState() const { return x0_; }
+    void setInitialState(const StateVectorT& x0) {
+        x0_ = x0;
+        check(horizonSet_);
+    }
+    const SystemPtr& getNonlinearSystem() const { return system_; }
+    /**
+     * A new system; when the problem made its own numerical linearizer (none was given), that
+     * linearizer now differentiates the new system. A linear system set by the user stays.
+     */
+    void setNonlinearSystem(const SystemPtr& s) {
+        const SystemPtr oldSystem = system_;
+        const LinearPtr oldLinear = linearSystem_;
+        system_ = s;
+        try {
+            if (ownLinearizer_ && s)
+                linearSystem_ = std::make_shared<core::SystemLinearizer<STATE_DIM, CONTROL_DIM>>(s);
+            check(horizonSet_);
+        } catch (...) {
+            // Nothing changes when the new system does not fit.
+            system_ = oldSystem;
+            linearSystem_ = oldLinear;
+            throw;
+        }
+    }
+    const LinearPtr& getLinearSystem() const { return linearSystem_; }
+    //! The linear system (Jacobians) from now on; the problem no longer makes its own.
+    void setLinearSystem(const LinearPtr& s) {
+        linearSystem_ = s;
+        ownLinearizer_ = false;
+        check(horizonSet_);
+    }
+    const CostPtr& getCostFunction() const { return cost_; }
+    void setCostFunction(const CostPtr& c) {
+        cost_ = c;
+        check(horizonSet_);
+    }
+
+    int stateDim() const { return system_->stateDim(); }
+    int controlDim() const { return system_->controlDim(); }
+
+private:
+    //! verify() with or without the time horizon (not yet set by the original's constructor).
+    void check(bool requireHorizon) const {
         const char* where = "ContinuousOptConProblem";
         if (!system_)
             throw ct::Error(std::string(where) + ": the nonlinear system is null");
@@ -73,7 +146,10 @@ public:
             throw ct::Error(std::string(where) + ": the linear system is null");
         if (!cost_)
             throw ct::Error(std::string(where) + ": the cost function is null");
-        if (!(tf_ > 0.0) || !std::isfinite(tf_)) {
+        if (requireHorizon && !horizonSet_)
+            throw ct::Error(std::string(where) +
+                            ": the time horizon is not set (call setTimeHorizon)");
+        if (horizonSet_ && (!(tf_ > 0.0) || !std::isfinite(tf_))) {
             std::ostringstream os;
             os << where << ": the time horizon tf must be finite and > 0, got " << tf_;
             throw ct::Error(os.str());
@@ -94,59 +170,13 @@ public:
         this->verifyConstraints(n, m);
     }
 
-    double getTimeHorizon() const { return tf_; }
-    void setTimeHorizon(double tf) {
-        tf_ = tf;
-        verify();
-    }
-    const StateVectorT& getInitialState() const { return x0_; }
-    void setInitialState(const StateVectorT& x0) {
-        x0_ = x0;
-        verify();
-    }
-    const SystemPtr& getNonlinearSystem() const { return system_; }
-    /**
-     * A new system; when the problem made its own numerical linearizer (none was given), that
-     * linearizer now differentiates the new system. A linear system set by the user stays.
-     */
-    void setNonlinearSystem(const SystemPtr& s) {
-        const SystemPtr oldSystem = system_;
-        const LinearPtr oldLinear = linearSystem_;
-        system_ = s;
-        try {
-            if (ownLinearizer_ && s)
-                linearSystem_ = std::make_shared<core::SystemLinearizer<STATE_DIM, CONTROL_DIM>>(s);
-            verify();
-        } catch (...) {
-            // Nothing changes when the new system does not fit.
-            system_ = oldSystem;
-            linearSystem_ = oldLinear;
-            throw;
-        }
-    }
-    const LinearPtr& getLinearSystem() const { return linearSystem_; }
-    //! The linear system (Jacobians) from now on; the problem no longer makes its own.
-    void setLinearSystem(const LinearPtr& s) {
-        linearSystem_ = s;
-        ownLinearizer_ = false;
-        verify();
-    }
-    const CostPtr& getCostFunction() const { return cost_; }
-    void setCostFunction(const CostPtr& c) {
-        cost_ = c;
-        verify();
-    }
-
-    int stateDim() const { return system_->stateDim(); }
-    int controlDim() const { return system_->controlDim(); }
-
-private:
     double tf_;
     StateVectorT x0_;
     SystemPtr system_;
     LinearPtr linearSystem_;
     CostPtr cost_;
     bool ownLinearizer_ = false;  // linearSystem_ is the SystemLinearizer made for system_
+    bool horizonSet_ = true;      // false from the constructor without tf until setTimeHorizon
 };
 
 //! The original toolbox's name for the continuous-time problem.

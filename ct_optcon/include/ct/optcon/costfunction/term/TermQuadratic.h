@@ -1,7 +1,12 @@
 #pragma once
 
+#include <iostream>
+#include <type_traits>
+
+#include "../../common/ConfigFile.h"
 #include "../../common/MatrixChecks.h"
 #include "../TermBase.h"
+#include "QuadraticWeights.h"
 
 namespace ct {
 namespace optcon {
@@ -10,7 +15,9 @@ namespace optcon {
  * @brief The quadratic term l = (x - x_ref)' Q (x - x_ref) + (u - u_ref)' R (u - u_ref), with no
  * factor 1/2 (the original toolbox's convention); Q and R symmetric positive semi-definite.
  *
- * The references are parameters of the traced value: setReference needs no recompilation.
+ * The references are parameters of the traced value: setReference needs no recompilation. As in
+ * the original, a fixed-size term can also be default-constructed (zero weights) and read from a
+ * settings file with loadConfigFile, before it is added to a cost function.
  * Usage: `auto term = std::make_shared<TermQuadratic<2, 1>>(Q, R, x_ref, u_ref);`
  */
 template <int STATE_DIM, int CONTROL_DIM>
@@ -26,6 +33,12 @@ public:
     using StateMatrixT = Eigen::Matrix<double, STATE_DIM, STATE_DIM>;
     using ControlMatrixT = Eigen::Matrix<double, CONTROL_DIM, CONTROL_DIM>;
 
+    //! Zero weights and references, for loadConfigFile; fixed sizes only (the file gives none).
+    //! (A template, so that an explicit instantiation for dynamic sizes does not reach it.)
+    template <int N = STATE_DIM, int M = CONTROL_DIM, typename = std::enable_if_t<(N > 0 && M > 0)>>
+    TermQuadratic()
+        : TermQuadratic(StateMatrixT::Zero(STATE_DIM, STATE_DIM),
+                        ControlMatrixT::Zero(CONTROL_DIM, CONTROL_DIM)) {}
     TermQuadratic(const StateMatrixT& Q, const ControlMatrixT& R,
                   const std::string& name = "quadratic")
         : TermQuadratic(Q, R, StateVectorT::Zero(Q.rows()), ControlVectorT::Zero(R.rows()), name) {}
@@ -48,6 +61,36 @@ public:
         core::checkFinite(u_ref, where.c_str(), "u_ref");
         x_ref_ = x_ref;
         u_ref_ = u_ref;
+    }
+    /**
+     * Reads this term from the block `termName` of an INFO or JSON file, as the cost-function
+     * loader does: weights.Q and weights.R (required), weights.x_des and weights.u_des (optional),
+     * and the block's `name` (else termName). Call it before the term is added to a cost function.
+     * A missing file or block, or bad weights, throw a ct::Error naming the file, block and key;
+     * the term is then unchanged.
+     */
+    void loadConfigFile(const std::string& filename, const std::string& termName,
+                        bool verbose = false) {
+        const boost::property_tree::ptree tree = readConfigFile(filename);
+        const std::string where = "cost file '" + filename + "', block '" + termName + "'";
+        const auto block = tree.get_child_optional(termName);
+        if (!block)
+            throw ct::Error(where + ": no such block");
+        const auto weights = block->get_child_optional("weights");
+        if (!weights)
+            throw ct::Error(where + ", key 'weights': missing required key");
+        const QuadraticWeights w =
+            readQuadraticWeights(*weights, this->stateDim_, this->controlDim_, where, "quadratic");
+        setReference(w.x_des, w.u_des);
+        Q_ = w.Q;
+        R_ = w.R;
+        this->name_ = block->get<std::string>("name", termName);
+        if (verbose)
+            std::cout << "TermQuadratic '" << this->name_ << "' loaded from " << filename
+                      << ":\nQ =\n"
+                      << Q_ << "\nR =\n"
+                      << R_ << "\nx_des = " << x_ref_.transpose()
+                      << "\nu_des = " << u_ref_.transpose() << std::endl;
     }
     const StateMatrixT& Q() const { return Q_; }
     const ControlMatrixT& R() const { return R_; }
