@@ -183,7 +183,7 @@ CT_AVX2 bool invertAvx2(int m, const double* H, long ldh, double scale, double* 
 }  // namespace
 
 const Backend& avx2Backend() {
-    static const Backend backend{"avx2", &multiplyAddAvx2, &transposeByBlocks<4, &transposeBlock>,
+    static const Backend backend{&multiplyAddAvx2, &transposeByBlocks<4, &transposeBlock>,
                                  &mirrorByBlocks<4, &transposeBlock>, &invertAvx2};
     return backend;
 }

@@ -180,8 +180,7 @@ void multiplyAddAvx512(int rows, int cols, int depth, const double* X, long ldx,
 }  // namespace
 
 const Backend& avx512Backend() {
-    static const Backend backend{"avx512", &multiplyAddAvx512,
-                                 &transposeByBlocks<8, &transposeBlock>,
+    static const Backend backend{&multiplyAddAvx512, &transposeByBlocks<8, &transposeBlock>,
                                  &mirrorByBlocks<8, &transposeBlock>, &invertAvx512};
     return backend;
 }

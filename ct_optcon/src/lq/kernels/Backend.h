@@ -18,7 +18,6 @@ namespace detail {
 
 //! The operations of one backend; the contracts are those of smallkernels::Kernels.
 struct Backend {
-    const char* name;
     void (*multiplyAdd)(int rows, int cols, int depth, const double* X, long ldx, const double* Y,
                         long ldy, const double* Z, long ldz, double* C, long ldc,
                         bool lowerTriangleOnly);

@@ -55,7 +55,7 @@ bool invertPortable(int m, const double* H, long ldh, double scale, double* Inv,
 }  // namespace
 
 const Backend& portableBackend() {
-    static const Backend backend{"portable", &multiplyAddPortable, &transposePortable,
+    static const Backend backend{&multiplyAddPortable, &transposePortable,
                                  &mirrorLowerTrianglePortable, &invertPortable};
     return backend;
 }
